@@ -1,0 +1,42 @@
+# expcoords — the two commands: `make demo` and `make test`.
+VENV   := .venv
+PY     := $(abspath $(VENV))/bin/python
+export PATH := $(abspath $(VENV))/bin:$(PATH)
+# Dev-mode numerics are the release numerics: build the extension optimised.
+MATURIN_FLAGS ?= --release
+
+.PHONY: demo test build venv rust-test py-test lint bench clean
+
+$(VENV)/.stamp: requirements-dev.txt
+	python3 -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements-dev.txt
+	touch $@
+
+venv: $(VENV)/.stamp
+
+build: venv
+	$(PY) -m maturin develop --quiet $(MATURIN_FLAGS)
+
+demo: build
+	$(VENV)/bin/expcoords tour
+
+rust-test:
+	cargo fmt --all -- --check
+	cargo clippy --workspace --all-targets --locked -- -D warnings
+	cargo test --workspace --locked
+
+py-test: build
+	$(PY) -m pytest -q
+	$(PY) -m ruff check python tests benchmarks
+	$(PY) -m ruff format --check python tests benchmarks
+	$(PY) -m mypy python/expcoords
+	$(PY) -m mypy.stubtest expcoords --allowlist stubtest-allowlist.txt
+
+test: rust-test py-test
+
+bench: build
+	$(PY) benchmarks/bench.py
+
+clean:
+	rm -rf $(VENV) target

@@ -1,0 +1,292 @@
+//! Array plumbing: dtype dispatch, shape checks, contiguous views, outputs, parallel loops.
+//! No numerics here: every element function comes from the `expcoords` crate.
+
+use numpy::ndarray::{ArrayViewD, CowArray, IxDyn};
+use numpy::{
+    Element, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods,
+};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyFloat, PyInt, PyTuple};
+use rayon::prelude::*;
+
+/// Batches at least this long run with the GIL released.
+const DETACH_MIN: usize = 2048;
+/// Batches at least this long run on rayon's pool, in chunks of `CHUNK` elements.
+const PARALLEL_MIN: usize = 32768;
+const CHUNK: usize = 8192;
+
+/// A float array of one of the two computing dtypes.
+pub enum Floats<'py> {
+    F64(Bound<'py, PyArrayDyn<f64>>),
+    F32(Bound<'py, PyArrayDyn<f32>>),
+}
+
+fn numpy_module(py: Python<'_>) -> PyResult<&Bound<'_, PyModule>> {
+    static NUMPY: PyOnceLock<Py<PyModule>> = PyOnceLock::new();
+    NUMPY
+        .get_or_try_init(py, || py.import("numpy").map(Bound::unbind))
+        .map(|m| m.bind(py))
+}
+
+/// `obj` as a native-endian float64 or float32 array: float32 and float16 give float32, other
+/// floats, ints and bools give float64 (numpy's promotion); anything else is a `TypeError`.
+pub fn floats<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<Floats<'py>> {
+    if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
+        return Ok(Floats::F64(a.clone()));
+    }
+    if let Ok(a) = obj.cast::<PyArrayDyn<f32>>() {
+        return Ok(Floats::F32(a.clone()));
+    }
+    let py = obj.py();
+    let arr = numpy_module(py)?.call_method1("asarray", (obj,))?;
+    let arr = arr.cast_into::<numpy::PyUntypedArray>()?;
+    let dtype = arr.dtype();
+    let single = match dtype.kind() {
+        b'f' => dtype.itemsize() <= 4,
+        b'i' | b'u' | b'b' => false,
+        _ => {
+            return Err(PyTypeError::new_err(format!(
+                "`{name}` must be an array of real numbers, got dtype {}",
+                dtype.str()?
+            )))
+        }
+    };
+    if single {
+        let a = arr.call_method1("astype", (numpy::dtype::<f32>(py),))?;
+        Ok(Floats::F32(a.cast_into::<PyArrayDyn<f32>>()?))
+    } else {
+        let a = arr.call_method1("astype", (numpy::dtype::<f64>(py),))?;
+        Ok(Floats::F64(a.cast_into::<PyArrayDyn<f64>>()?))
+    }
+}
+
+/// True for a Python `int` or `float` (a "weak" scalar that takes the other operand's dtype).
+pub fn is_weak_scalar(obj: &Bound<'_, PyAny>) -> bool {
+    obj.is_exact_instance_of::<PyFloat>() || obj.is_exact_instance_of::<PyInt>()
+}
+
+pub fn shape_str(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        _ => format!(
+            "({})",
+            shape.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ")
+        ),
+    }
+}
+
+/// The batch shape of `shape`, after checking that it ends with `tail`.
+pub fn batch_shape<'a>(shape: &'a [usize], tail: &[usize], name: &str) -> PyResult<&'a [usize]> {
+    let k = tail.len();
+    if shape.len() < k || &shape[shape.len() - k..] != tail {
+        let want = if tail.is_empty() {
+            "(...)".to_string()
+        } else {
+            format!("(..., {})", tail.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", "))
+        };
+        return Err(PyValueError::new_err(format!(
+            "expected `{name}` with shape {want}, got {}",
+            shape_str(shape)
+        )));
+    }
+    Ok(&shape[..shape.len() - k])
+}
+
+/// The multi-index of flat element `i` in `batch`, written like numpy: `(1, 2)`; empty for 0-d.
+pub fn index_str(mut i: usize, batch: &[usize]) -> String {
+    let mut idx = vec![0usize; batch.len()];
+    for (slot, &d) in idx.iter_mut().zip(batch).rev() {
+        if d > 0 {
+            *slot = i % d;
+            i /= d;
+        }
+    }
+    shape_str(&idx)
+}
+
+/// "`R` at index (1, 2)" or "`R`" for a single element.
+pub fn where_str(name: &str, i: usize, batch: &[usize]) -> String {
+    if batch.is_empty() {
+        format!("`{name}`")
+    } else {
+        format!("`{name}` at index {}", index_str(i, batch))
+    }
+}
+
+/// A C-contiguous view (borrowed when the array already is one, else a copy in C order).
+/// Fortran-order, strided and negative-stride inputs all go through the copy.
+pub fn c_order<'a, T: Clone>(view: ArrayViewD<'a, T>) -> CowArray<'a, T, IxDyn> {
+    if view.is_standard_layout() {
+        CowArray::from(view)
+    } else {
+        CowArray::from(view.as_standard_layout().into_owned())
+    }
+}
+
+/// Reinterpret a flat slice as fixed-width elements (length checked by the callers' shapes).
+pub fn chunks<T, const W: usize>(flat: &[T]) -> &[[T; W]] {
+    flat.as_chunks::<W>().0
+}
+
+pub fn chunks_mut<T, const W: usize>(flat: &mut [T]) -> &mut [[T; W]] {
+    flat.as_chunks_mut::<W>().0
+}
+
+/// Runs `f` over every element, in parallel for long batches, the GIL released when it pays.
+/// Returns the first (lowest-index) failure. Results are the same whichever path runs.
+pub fn drive<A, B, E, F>(py: Python<'_>, inp: &[A], out: &mut [B], f: F) -> Result<(), (usize, E)>
+where
+    A: Sync,
+    B: Send,
+    E: Send,
+    F: Fn(&A) -> Result<B, E> + Sync,
+{
+    let n = inp.len().min(out.len());
+    let serial = |inp: &[A], out: &mut [B], base: usize| -> Result<(), (usize, E)> {
+        for (k, (o, i)) in out.iter_mut().zip(inp).enumerate() {
+            *o = f(i).map_err(|e| (base + k, e))?;
+        }
+        Ok(())
+    };
+    if n < DETACH_MIN {
+        serial(inp, out, 0)
+    } else if n < PARALLEL_MIN {
+        py.detach(|| serial(inp, out, 0))
+    } else {
+        py.detach(|| {
+            inp.par_chunks(CHUNK)
+                .zip(out.par_chunks_mut(CHUNK))
+                .enumerate()
+                .map(|(c, (i, o))| serial(i, o, c * CHUNK))
+                .filter_map(Result::err)
+                .min_by_key(|(k, _)| *k)
+                .map_or(Ok(()), Err)
+        })
+    }
+}
+
+/// A fresh uninitialised C-order array of `shape` (every element is written before it is read).
+pub fn new_array<'py, T: Element>(py: Python<'py>, shape: &[usize]) -> Bound<'py, PyArrayDyn<T>> {
+    // SAFETY: the callers write every element before the array is returned to Python; on error
+    // the array is dropped unread.
+    unsafe { PyArrayDyn::<T>::new(py, IxDyn(shape), false) }
+}
+
+/// Mutable flat access to an array this module just created (C-contiguous, unaliased).
+pub fn fresh_slice<'a, T: Element>(a: &'a Bound<'_, PyArrayDyn<T>>) -> &'a mut [T] {
+    // SAFETY: `a` was created by `new_array` in the calling function, is C-contiguous, and no
+    // other reference to its data exists yet.
+    unsafe { a.as_slice_mut().unwrap_or(&mut []) }
+}
+
+/// Validates a caller-provided `out=` array: exact dtype and shape, writeable.
+pub fn out_array<'py, T: Element>(
+    out: &Bound<'py, PyAny>,
+    shape: &[usize],
+) -> PyResult<Bound<'py, PyArrayDyn<T>>> {
+    let py = out.py();
+    let Ok(arr) = out.cast::<PyArrayDyn<T>>() else {
+        let got = match out.cast::<numpy::PyUntypedArray>() {
+            Ok(u) => format!("an array of dtype {}", u.dtype().str()?),
+            Err(_) => format!("{}", out.get_type().name()?),
+        };
+        return Err(PyTypeError::new_err(format!(
+            "`out` must be a {} array, got {got}",
+            numpy::dtype::<T>(py).str()?
+        )));
+    };
+    if arr.shape() != shape {
+        return Err(PyValueError::new_err(format!(
+            "expected `out` with shape {}, got {}",
+            shape_str(shape),
+            shape_str(arr.shape())
+        )));
+    }
+    // SAFETY: reading the flags field of a live array object.
+    let flags = unsafe { (*arr.as_array_ptr()).fields.flags };
+    if flags & numpy::npyffi::NPY_ARRAY_WRITEABLE == 0 {
+        return Err(PyValueError::new_err("`out` is read-only"));
+    }
+    Ok(arr.clone())
+}
+
+/// Writes `values` (C order) into `out`, which may be non-contiguous.
+pub fn copy_into<T: Element + Copy>(out: &Bound<'_, PyArrayDyn<T>>, values: &[T]) -> PyResult<()> {
+    let mut rw = out.try_readwrite().map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let mut view = rw.as_array_mut();
+    for (dst, src) in view.iter_mut().zip(values) {
+        *dst = *src;
+    }
+    Ok(())
+}
+
+/// `a[()]` for a 0-d array (a numpy scalar, like ufuncs return), else `a` itself.
+pub fn scalar_if_0d<'py, T: Element>(a: Bound<'py, PyArrayDyn<T>>) -> PyResult<Bound<'py, PyAny>> {
+    if a.ndim() == 0 {
+        a.as_any().get_item(PyTuple::empty(a.py()))
+    } else {
+        Ok(a.into_any())
+    }
+}
+
+/// Output shape: batch followed by tail.
+pub fn joined(batch: &[usize], tail: &[usize]) -> Vec<usize> {
+    let mut s = Vec::with_capacity(batch.len() + tail.len());
+    s.extend_from_slice(batch);
+    s.extend_from_slice(tail);
+    s
+}
+
+/// Applies a per-element function from `x` (trailing shape `in_tail`, `I` values an element)
+/// to a new array (or `out=`) of trailing shape `out_tail` (`O` values an element).
+///
+/// `out=` may be any writeable array of the right dtype and shape, including one that overlaps
+/// `x`: then the results go to a temporary first, which gives exact in-place semantics.
+#[allow(clippy::too_many_arguments)]
+pub fn map_unary<'py, T, U, E, F, const I: usize, const O: usize>(
+    py: Python<'py>,
+    x: &Bound<'py, PyArrayDyn<T>>,
+    name: &str,
+    in_tail: &[usize],
+    out_tail: &[usize],
+    out: Option<&Bound<'py, PyAny>>,
+    f: F,
+    err: impl Fn(String, E) -> PyErr,
+) -> PyResult<Bound<'py, PyArrayDyn<U>>>
+where
+    T: Element + Copy + Sync,
+    U: Element + Copy + Default + Send,
+    E: Send,
+    F: Fn(&[T; I]) -> Result<[U; O], E> + Sync,
+{
+    let ro = x.readonly();
+    let batch = batch_shape(ro.shape(), in_tail, name)?.to_vec();
+    let oshape = joined(&batch, out_tail);
+    let view = c_order(ro.as_array());
+    let inp = chunks::<T, I>(view.as_slice().unwrap_or(&[]));
+    let fail = |(i, e): (usize, E)| err(where_str(name, i, &batch), e);
+    let Some(out) = out else {
+        let res = new_array::<U>(py, &oshape);
+        drive(py, inp, chunks_mut::<U, O>(fresh_slice(&res)), &f).map_err(fail)?;
+        return Ok(res);
+    };
+    let arr = out_array::<U>(out, &oshape)?;
+    if arr.is_c_contiguous() {
+        if let Ok(mut rw) = arr.try_readwrite() {
+            if let Ok(s) = rw.as_slice_mut() {
+                drive(py, inp, chunks_mut::<U, O>(s), &f).map_err(fail)?;
+                drop(rw);
+                return Ok(arr);
+            }
+        }
+    }
+    // Non-contiguous or overlapping the input: compute first, then write.
+    let mut tmp = vec![[U::default(); O]; inp.len()];
+    drive(py, inp, &mut tmp, &f).map_err(fail)?;
+    drop(view);
+    drop(ro);
+    copy_into(&arr, tmp.as_flattened())?;
+    Ok(arr)
+}

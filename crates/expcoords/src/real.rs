@@ -1,0 +1,212 @@
+//! The scalar types the numerics run on: `f32` and `f64`.
+//!
+//! [`Real`] is a small sealed trait with exactly what the SO(3) kernels need, plus the
+//! per-type branch thresholds (each chosen from an error analysis, see the constants' docs).
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// A floating-point type the library computes in: implemented for `f32` and `f64` only.
+///
+/// ```
+/// use expcoords::Real;
+/// fn twice<T: Real>(x: T) -> T { x + x }
+/// assert_eq!(twice(1.5f32), 3.0);
+/// assert_eq!(f64::EPSILON, <f64 as Real>::EPS);
+/// ```
+pub trait Real:
+    sealed::Sealed
+    + Copy
+    + PartialOrd
+    + core::fmt::Debug
+    + core::fmt::Display
+    + Default
+    + Send
+    + Sync
+    + 'static
+    + core::ops::Add<Output = Self>
+    + core::ops::Sub<Output = Self>
+    + core::ops::Mul<Output = Self>
+    + core::ops::Div<Output = Self>
+    + core::ops::Neg<Output = Self>
+{
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+    /// 1/2.
+    const HALF: Self;
+    /// 2.
+    const TWO: Self;
+    /// π rounded to this type.
+    const PI: Self;
+    /// Machine epsilon, 2^-52 or 2^-23.
+    const EPS: Self;
+    /// Quiet NaN.
+    const NAN: Self;
+    /// +∞.
+    const INFINITY: Self;
+    /// Components above this magnitude are scaled down by [`Real::SCALE_DOWN`] before squaring,
+    /// so that |w|² cannot overflow (2^500 for f64, 2^60 for f32).
+    const BIG: Self;
+    /// Components below this magnitude are scaled up by [`Real::SCALE_UP`] before squaring,
+    /// so that |w|² cannot underflow (2^-500 for f64, 2^-60 for f32).
+    const SMALL: Self;
+    /// An exact power of two, 2^-600 (f64) or 2^-70 (f32).
+    const SCALE_DOWN: Self;
+    /// An exact power of two, 2^600 (f64) or 2^70 (f32), the inverse of [`Real::SCALE_DOWN`].
+    const SCALE_UP: Self;
+    /// `exp` uses the series A = 1 − θ²/6, B = 1/2 − θ²/24 below this angle.
+    ///
+    /// Truncation errors are θ⁴/120 and θ⁴/720 relative: at 1e-4 (f64) that is 8e-19 < eps/200,
+    /// at 1e-2 (f32) 8e-11 < eps32/1000. The closed half-angle form above has no cancellation, so the
+    /// switch only keeps the subnormal range (where θ/2 would round) on the exact polynomial side.
+    const EXP_SERIES_MAX: Self;
+    /// `log` uses atan(r)/r = 1 − r²/3 for r = |v|/q_w below this ratio (r ≈ θ/2).
+    ///
+    /// Truncation error r⁴/5 relative: 2e-17 < eps/10 at 1e-4 (f64), 2e-9 < eps32/50 at 1e-2 (f32).
+    /// Above it atan2(|v|, q_w)/|v| is formed directly; it has no cancellation, the switch only
+    /// avoids 0/0 at the identity.
+    const LOG_SERIES_MAX: Self;
+    /// Default orthogonality tolerance on max|RᵀR − I| for rotation checks: 1e-5 (f64),
+    /// 1e-4 (f32); accepts float32-rounded and 6-digit printed matrices.
+    const ROTATION_TOL: Self;
+    /// Default relative tolerance on max|S + Sᵀ|/2 ≤ tol·max|S| for skew checks:
+    /// 1e-8 (f64), 1e-4 (f32).
+    const SKEW_TOL: Self;
+    /// Maximum sweeps of the one-sided Jacobi SVD (convergence is quadratic; 3x3 needs ≤ 6).
+    const JACOBI_SWEEPS: usize;
+
+    /// Conversion of a literal (exact for the constants used here).
+    fn from_f64(x: f64) -> Self;
+    /// Conversion to f64 (exact).
+    fn to_f64(self) -> f64;
+    /// |x|.
+    fn abs(self) -> Self;
+    /// Square root.
+    fn sqrt(self) -> Self;
+    /// (sin x, cos x).
+    fn sin_cos(self) -> (Self, Self);
+    /// atan2(self, x).
+    fn atan2(self, x: Self) -> Self;
+    /// True unless NaN or ±∞.
+    fn is_finite(self) -> bool;
+    /// True for NaN.
+    fn is_nan(self) -> bool;
+    /// True for −0.0 and negative numbers (sign bit set).
+    fn is_sign_negative(self) -> bool;
+    /// Larger of two numbers, NaN-ignoring like `f64::max`.
+    fn max(self, other: Self) -> Self;
+}
+
+macro_rules! impl_real {
+    ($t:ident, $big:expr, $small:expr, $down:expr, $up:expr, $exp_s:expr, $log_s:expr,
+     $rtol:expr, $stol:expr, $sweeps:expr) => {
+        impl Real for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const HALF: Self = 0.5;
+            const TWO: Self = 2.0;
+            const PI: Self = core::$t::consts::PI;
+            const EPS: Self = $t::EPSILON;
+            const NAN: Self = $t::NAN;
+            const INFINITY: Self = $t::INFINITY;
+            const BIG: Self = $big;
+            const SMALL: Self = $small;
+            const SCALE_DOWN: Self = $down;
+            const SCALE_UP: Self = $up;
+            const EXP_SERIES_MAX: Self = $exp_s;
+            const LOG_SERIES_MAX: Self = $log_s;
+            const ROTATION_TOL: Self = $rtol;
+            const SKEW_TOL: Self = $stol;
+            const JACOBI_SWEEPS: usize = $sweeps;
+            #[inline(always)]
+            fn from_f64(x: f64) -> Self {
+                x as $t
+            }
+            #[inline(always)]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                $t::abs(self)
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                $t::sqrt(self)
+            }
+            #[inline(always)]
+            fn sin_cos(self) -> (Self, Self) {
+                $t::sin_cos(self)
+            }
+            #[inline(always)]
+            fn atan2(self, x: Self) -> Self {
+                $t::atan2(self, x)
+            }
+            #[inline(always)]
+            fn is_finite(self) -> bool {
+                $t::is_finite(self)
+            }
+            #[inline(always)]
+            fn is_nan(self) -> bool {
+                $t::is_nan(self)
+            }
+            #[inline(always)]
+            fn is_sign_negative(self) -> bool {
+                $t::is_sign_negative(self)
+            }
+            #[inline(always)]
+            fn max(self, other: Self) -> Self {
+                $t::max(self, other)
+            }
+        }
+    };
+}
+
+impl_real!(
+    f64,
+    3.273390607896142e150,  // 2^500
+    3.054936363499605e-151, // 2^-500
+    2.409919865102884e-181, // 2^-600
+    4.149515568880993e180,  // 2^600
+    1e-4,
+    1e-4,
+    1e-5,
+    1e-8,
+    16
+);
+impl_real!(
+    f32,
+    1.152921504606846976e18, // 2^60
+    8.673617379884035e-19,   // 2^-60
+    8.470329472543003e-22,   // 2^-70
+    1.1805916207174113e21,   // 2^70
+    1e-2,
+    1e-2,
+    1e-4,
+    1e-4,
+    16
+);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scale_constants_are_exact_powers_of_two() {
+        assert_eq!(<f64 as Real>::BIG, 2f64.powi(500));
+        assert_eq!(<f64 as Real>::SMALL, 2f64.powi(-500));
+        assert_eq!(<f64 as Real>::SCALE_DOWN, 2f64.powi(-600));
+        assert_eq!(<f64 as Real>::SCALE_UP, 2f64.powi(600));
+        assert_eq!(<f32 as Real>::BIG, 2f32.powi(60));
+        assert_eq!(<f32 as Real>::SMALL, 2f32.powi(-60));
+        assert_eq!(<f32 as Real>::SCALE_DOWN, 2f32.powi(-70));
+        assert_eq!(<f32 as Real>::SCALE_UP, 2f32.powi(70));
+        assert_eq!(<f64 as Real>::SCALE_DOWN * <f64 as Real>::SCALE_UP, 1.0);
+        assert_eq!(<f32 as Real>::SCALE_DOWN * <f32 as Real>::SCALE_UP, 1.0);
+    }
+}

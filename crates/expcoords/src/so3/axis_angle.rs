@@ -1,0 +1,60 @@
+//! Euler's rotation theorem (MLS Thm. 2.6): every rotation turns about a fixed axis.
+
+use super::log::unit_parts;
+use super::norm::norm3;
+use super::{exp, quat, Invalid, Mat3, Vec3};
+use crate::Real;
+
+/// The unit axis ω and angle θ ∈ [0, π] of `r` (MLS Thm. 2.6): r = exp(hat(ω)·θ).
+///
+/// From Shepperd's quaternion (q_w, v): ω = v/|v|, θ = 2·atan2(|v|, q_w), so the axis is exact
+/// to rounding even where θ is tiny. At θ = 0 the axis is arbitrary (the singularity at I);
+/// this returns (1, 0, 0). At θ = π the axis follows [`super::log`]'s sign rule.
+/// Non-finite input gives NaN axis and angle. No validation (see [`super::log_checked`]).
+///
+/// ```
+/// use expcoords::so3::{axis_angle, exp};
+/// let (axis, angle) = axis_angle(&exp(&[0.0f64, 0.0, -0.5]));
+/// assert_eq!(axis, [0.0, 0.0, -1.0]);
+/// assert!((angle - 0.5).abs() < 1e-16);
+/// assert_eq!(axis_angle(&exp(&[0.0f64; 3])), ([1.0, 0.0, 0.0], 0.0));
+/// ```
+pub fn axis_angle<T: Real>(r: &Mat3<T>) -> (Vec3<T>, T) {
+    match unit_parts(r) {
+        None => ([T::NAN; 3], T::NAN),
+        Some((_, n, _)) if n == T::ZERO => ([T::ONE, T::ZERO, T::ZERO], T::ZERO),
+        Some((v, n, qw)) => (
+            [v[0] / n, v[1] / n, v[2] / n],
+            T::TWO * n.atan2(qw),
+        ),
+    }
+}
+
+/// The rotation by `angle` about `axis` (normalised here): exp(hat(axis/|axis|)·angle).
+///
+/// Rodrigues from the half angle, q = (cos(θ/2), sin(θ/2)·ω); below
+/// [`Real::EXP_SERIES_MAX`] the series form of [`exp`]. Any finite angle (negative turns the
+/// other way; |angle| > π wraps). A NaN/∞ axis or angle gives NaN; a zero axis is an error.
+///
+/// ```
+/// use expcoords::so3::{from_axis_angle, exp, Invalid};
+/// let r = from_axis_angle(&[0.0f64, 0.0, 2.0], 0.25).unwrap();
+/// let e = exp(&[0.0, 0.0, 0.25]);
+/// assert!((0..3).all(|i| (0..3).all(|j| (r[i][j] - e[i][j]).abs() < 1e-16)));
+/// assert_eq!(from_axis_angle(&[0.0f64; 3], 1.0), Err(Invalid::ZeroAxis));
+/// ```
+pub fn from_axis_angle<T: Real>(axis: &Vec3<T>, angle: T) -> Result<Mat3<T>, Invalid<T>> {
+    let n = norm3(axis);
+    if !(n.is_finite() && angle.is_finite()) {
+        return Ok([[T::NAN; 3]; 3]);
+    }
+    if n == T::ZERO {
+        return Err(Invalid::ZeroAxis);
+    }
+    let u = [axis[0] / n, axis[1] / n, axis[2] / n];
+    if angle.abs() < T::EXP_SERIES_MAX {
+        return Ok(exp(&[u[0] * angle, u[1] * angle, u[2] * angle]));
+    }
+    let (sh, ch) = (angle * T::HALF).sin_cos();
+    Ok(quat::matrix(ch, sh * u[0], sh * u[1], sh * u[2]))
+}

@@ -1,0 +1,77 @@
+//! Is this a rotation? Diagnostics and the validated log.
+
+use super::{log, Invalid, Mat3, Vec3};
+use crate::Real;
+
+/// How far a matrix is from SO(3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Diagnostics<T> {
+    /// Orthogonality defect max|RᵀR − I| over all entries (0 for an exact rotation).
+    pub defect: T,
+    /// det(R) (+1 for a rotation, −1 for a reflection, 0 when singular).
+    pub det: T,
+}
+
+/// The orthogonality defect max|RᵀR − I| and det(R) of `r`; both NaN if any entry is not finite.
+///
+/// ```
+/// use expcoords::so3::{diagnostics, exp};
+/// let d = diagnostics(&exp(&[0.3f64, -0.1, 2.0]));
+/// assert!(d.defect < 4.0 * f64::EPSILON && (d.det - 1.0).abs() < 4.0 * f64::EPSILON);
+/// let flip = diagnostics(&[[-1.0f64, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+/// assert_eq!((flip.defect, flip.det), (0.0, -1.0));
+/// ```
+pub fn diagnostics<T: Real>(r: &Mat3<T>) -> Diagnostics<T> {
+    if !r.iter().flatten().all(|x| x.is_finite()) {
+        return Diagnostics { defect: T::NAN, det: T::NAN };
+    }
+    let col = |j: usize| [r[0][j], r[1][j], r[2][j]];
+    let dot = |a: &Vec3<T>, b: &Vec3<T>| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let c = [col(0), col(1), col(2)];
+    let mut defect = T::ZERO;
+    for i in 0..3 {
+        for j in i..3 {
+            let g = dot(&c[i], &c[j]);
+            let e = if i == j { g - T::ONE } else { g };
+            defect = defect.max(e.abs());
+        }
+    }
+    let cross = [
+        c[1][1] * c[2][2] - c[1][2] * c[2][1],
+        c[1][2] * c[2][0] - c[1][0] * c[2][2],
+        c[1][0] * c[2][1] - c[1][1] * c[2][0],
+    ];
+    Diagnostics { defect, det: dot(&c[0], &cross) }
+}
+
+/// True when `r` is finite, det(r) > 0 and max|RᵀR − I| ≤ `tol`
+/// ([`Real::ROTATION_TOL`]: 1e-5 f64, 1e-4 f32, is the library's default).
+///
+/// ```
+/// use expcoords::so3::{exp, is_rotation};
+/// assert!(is_rotation(&exp(&[1.0f32, 2.0, 3.0]), 1e-4));
+/// assert!(!is_rotation(&[[2.0f64, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]], 1e-5));
+/// ```
+pub fn is_rotation<T: Real>(r: &Mat3<T>, tol: T) -> bool {
+    let d = diagnostics(r);
+    d.det > T::ZERO && d.defect <= tol
+}
+
+/// [`log`] after validation: an error when det(r) ≤ 0 or max|RᵀR − I| > `tol`.
+///
+/// A non-finite matrix is not an error: its log is NaN (the bad-input policy: NaN in, NaN out).
+///
+/// ```
+/// use expcoords::so3::{log_checked, Invalid};
+/// let reflection = [[-1.0f64, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+/// assert!(matches!(log_checked(&reflection, 1e-5), Err(Invalid::NotRotation { .. })));
+/// let i = [[1.0f64, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+/// assert_eq!(log_checked(&i, 1e-5), Ok([0.0; 3]));
+/// ```
+pub fn log_checked<T: Real>(r: &Mat3<T>, tol: T) -> Result<Vec3<T>, Invalid<T>> {
+    let d = diagnostics(r);
+    if d.det <= T::ZERO || d.defect > tol {
+        return Err(Invalid::NotRotation { det: d.det, defect: d.defect, tol });
+    }
+    Ok(log(r))
+}

@@ -1,0 +1,50 @@
+//! The rotation group SO(3) and its Lie algebra so(3) (MLS §2.2).
+//!
+//! Conventions: column vectors, active rotations, `R = exp(hat(w))`, matrices row-major
+//! (`r[i][j]` is row `i`, column `j`). θ = |w| is the angle, w/θ the axis.
+//!
+//! * At θ = 0 the axis is arbitrary (the seed's "singularity at I"); [`axis_angle`] returns (1, 0, 0).
+//! * At exactly θ = π both ±w are logarithms; [`log`] returns the one whose first non-zero
+//!   component is positive (scipy's canonical rule), for f32 and f64, batch and scalar alike.
+//! * Non-finite input gives NaN output for that element, never a panic.
+
+mod axis_angle;
+pub mod batch;
+mod check;
+mod error;
+mod exp;
+mod hat;
+mod log;
+mod norm;
+mod polar;
+mod quat;
+
+pub use axis_angle::{axis_angle, from_axis_angle};
+pub use check::{diagnostics, is_rotation, log_checked, Diagnostics};
+pub use error::{Error, Invalid};
+pub use exp::exp;
+pub use hat::{hat, skew_defect, vee, vee_checked};
+pub use log::log;
+pub use polar::nearest_rotation;
+
+/// A vector of ℝ³ (exponential coordinates, an axis, a point).
+pub type Vec3<T> = [T; 3];
+/// A 3×3 matrix, row-major: `m[i][j]` is row `i`, column `j`.
+pub type Mat3<T> = [[T; 3]; 3];
+
+/// How [`batch::log`] treats matrices that are not rotations.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Check<T> {
+    /// Return an error naming the first element whose determinant is ≤ 0 or whose orthogonality
+    /// defect max|RᵀR − I| exceeds `tol` (see [`crate::Real::ROTATION_TOL`]). Non-finite
+    /// elements never fail: their log is NaN.
+    Raise {
+        /// Tolerance on max|RᵀR − I|.
+        tol: T,
+    },
+    /// Take the log of the nearest rotation ([`nearest_rotation`], the SVD polar factor).
+    Project,
+    /// No validation: the fastest; the result for a non-rotation is unspecified (but finite for
+    /// finite input and never a panic).
+    Unchecked,
+}
