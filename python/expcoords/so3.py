@@ -10,24 +10,6 @@ Every function here is a compiled entry point of the Rust core (no Python on the
 
 from expcoords._core import so3 as _so3
 
-hat = _so3.hat
-vee = _so3.vee
-exp = _so3.exp
-log = _so3.log
-axis_angle = _so3.axis_angle
-from_axis_angle = _so3.from_axis_angle
-is_rotation = _so3.is_rotation
-diagnostics = _so3.diagnostics
-nearest_rotation = _so3.nearest_rotation
-
-__all__ = [
-    "axis_angle",
-    "diagnostics",
-    "exp",
-    "from_axis_angle",
-    "hat",
-    "is_rotation",
-    "log",
-    "nearest_rotation",
-    "vee",
-]
+# Re-export every compiled entry point of ``expcoords._core.so3`` under its own name.
+__all__ = sorted(name for name in dir(_so3) if not name.startswith("_"))
+globals().update({name: getattr(_so3, name) for name in __all__})

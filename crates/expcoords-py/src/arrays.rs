@@ -2,14 +2,16 @@
 //! No numerics here: every element function comes from the `expcoords` crate.
 
 use numpy::ndarray::{ArrayViewD, CowArray, IxDyn};
-use numpy::{
-    Element, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods,
-};
+use numpy::{Element, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyFloat, PyInt, PyTuple};
 use rayon::prelude::*;
+
+use core::convert::Infallible;
+use expcoords::so3::{Invalid, Mat3};
+use expcoords::Real;
 
 /// Batches at least this long run with the GIL released.
 const DETACH_MIN: usize = 2048;
@@ -72,7 +74,11 @@ pub fn shape_str(shape: &[usize]) -> String {
         [n] => format!("({n},)"),
         _ => format!(
             "({})",
-            shape.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ")
+            shape
+                .iter()
+                .map(|d| d.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
         ),
     }
 }
@@ -84,7 +90,13 @@ pub fn batch_shape<'a>(shape: &'a [usize], tail: &[usize], name: &str) -> PyResu
         let want = if tail.is_empty() {
             "(...)".to_string()
         } else {
-            format!("(..., {})", tail.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", "))
+            format!(
+                "(..., {})",
+                tail.iter()
+                    .map(|d| d.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
         };
         return Err(PyValueError::new_err(format!(
             "expected `{name}` with shape {want}, got {}",
@@ -175,6 +187,7 @@ pub fn new_array<'py, T: Element>(py: Python<'py>, shape: &[usize]) -> Bound<'py
 }
 
 /// Mutable flat access to an array this module just created (C-contiguous, unaliased).
+#[allow(clippy::mut_from_ref)]
 pub fn fresh_slice<'a, T: Element>(a: &'a Bound<'_, PyArrayDyn<T>>) -> &'a mut [T] {
     // SAFETY: `a` was created by `new_array` in the calling function, is C-contiguous, and no
     // other reference to its data exists yet.
@@ -214,7 +227,9 @@ pub fn out_array<'py, T: Element>(
 
 /// Writes `values` (C order) into `out`, which may be non-contiguous.
 pub fn copy_into<T: Element + Copy>(out: &Bound<'_, PyArrayDyn<T>>, values: &[T]) -> PyResult<()> {
-    let mut rw = out.try_readwrite().map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let mut rw = out
+        .try_readwrite()
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let mut view = rw.as_array_mut();
     for (dst, src) in view.iter_mut().zip(values) {
         *dst = *src;
@@ -289,4 +304,31 @@ where
     drop(ro);
     copy_into(&arr, tmp.as_flattened())?;
     Ok(arr)
+}
+
+/// The scalar types both dtypes dispatch to.
+pub trait Float: Real + Element + Default {}
+impl Float for f64 {}
+impl Float for f32 {}
+
+/// A row-major 9-chunk as a matrix.
+pub fn mat<T: Copy>(m: &[T; 9]) -> Mat3<T> {
+    [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]]
+}
+
+/// A matrix as a row-major 9-chunk.
+pub fn flat<T: Copy>(m: Mat3<T>) -> [T; 9] {
+    [
+        m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
+    ]
+}
+
+/// The error formatter of infallible element functions.
+pub fn never(_: String, e: Infallible) -> PyErr {
+    match e {}
+}
+
+/// Formats an element error as a `ValueError`: "`R` at index (1,): not a rotation matrix ...".
+pub fn invalid<T: Real>(at: String, reason: Invalid<T>) -> PyErr {
+    PyValueError::new_err(format!("{at}: {reason}"))
 }

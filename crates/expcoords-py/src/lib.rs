@@ -2,8 +2,20 @@
 
 use pyo3::prelude::*;
 
+/// Calls `$body` with `$a` bound to the float64 or float32 array of `$obj`.
+macro_rules! dispatch {
+    ($obj:expr, $name:expr, |$a:ident| $body:expr) => {
+        match $crate::arrays::floats($obj, $name)? {
+            $crate::arrays::Floats::F64($a) => $body,
+            $crate::arrays::Floats::F32($a) => $body,
+        }
+    };
+}
+
 mod arrays;
 mod so3;
+mod so3_branch;
+mod so3_jacobian;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -3,53 +3,17 @@
 //! Each function: dtype dispatch, shape checks and the batch loop; the element functions are
 //! `expcoords::so3`'s.
 
-use core::convert::Infallible;
-
-use expcoords::so3::{self, Invalid, Mat3};
+use expcoords::so3::{self, Invalid};
 use expcoords::Real;
 use numpy::ndarray::IxDyn;
-use numpy::{Element, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::arrays::{
-    self, batch_shape, chunks, chunks_mut, drive, floats, fresh_slice, joined, map_unary,
-    new_array, scalar_if_0d, shape_str, where_str, Floats,
+    self, batch_shape, chunks, chunks_mut, drive, flat, floats, fresh_slice, invalid, joined,
+    map_unary, mat, never, new_array, scalar_if_0d, shape_str, where_str, Float, Floats,
 };
-
-/// The scalar types both dtypes dispatch to.
-trait Float: Real + Element + Default {}
-impl Float for f64 {}
-impl Float for f32 {}
-
-fn mat<T: Copy>(m: &[T; 9]) -> Mat3<T> {
-    [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]]
-}
-
-fn flat<T: Copy>(m: Mat3<T>) -> [T; 9] {
-    [m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]]
-}
-
-fn never(_: String, e: Infallible) -> PyErr {
-    match e {}
-}
-
-fn invalid<T: Real>(name: &str) -> impl Fn(String, Invalid<T>) -> PyErr + '_ {
-    move |at, reason| {
-        let _ = name;
-        PyValueError::new_err(format!("{at}: {reason}"))
-    }
-}
-
-/// Calls `$body` with `$a` bound to the float64 or float32 array of `$obj`.
-macro_rules! dispatch {
-    ($obj:expr, $name:expr, |$a:ident| $body:expr) => {
-        match floats($obj, $name)? {
-            Floats::F64($a) => $body,
-            Floats::F32($a) => $body,
-        }
-    };
-}
 
 /// Skew-symmetric matrix of `w`: ``hat(w) @ b == cross(w, b)`` (MLS eq. 2.4).
 ///
@@ -73,9 +37,21 @@ macro_rules! dispatch {
 #[pyfunction]
 #[pyo3(signature = (w))]
 fn hat<'py>(py: Python<'py>, w: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    fn go<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyArrayDyn<T>>) -> PyResult<Bound<'py, PyAny>> {
-        map_unary(py, a, "w", &[3], &[3, 3], None, |w: &[T; 3]| Ok(flat(so3::hat(w))), never)
-            .map(Bound::into_any)
+    fn go<'py, T: Float>(
+        py: Python<'py>,
+        a: &Bound<'py, PyArrayDyn<T>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        map_unary(
+            py,
+            a,
+            "w",
+            &[3],
+            &[3, 3],
+            None,
+            |w: &[T; 3]| Ok(flat(so3::hat(w))),
+            never,
+        )
+        .map(Bound::into_any)
     }
     dispatch!(w, "w", |a| go(py, &a))
 }
@@ -112,9 +88,27 @@ fn vee<'py>(py: Python<'py>, S: &Bound<'py, PyAny>, check: bool) -> PyResult<Bou
         check: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         let r = if check {
-            map_unary(py, a, "S", &[3, 3], &[3], None, |m: &[T; 9]| so3::vee_checked(&mat(m), T::SKEW_TOL), invalid::<T>("S"))
+            map_unary(
+                py,
+                a,
+                "S",
+                &[3, 3],
+                &[3],
+                None,
+                |m: &[T; 9]| so3::vee_checked(&mat(m), T::SKEW_TOL),
+                invalid,
+            )
         } else {
-            map_unary(py, a, "S", &[3, 3], &[3], None, |m: &[T; 9]| Ok(so3::vee(&mat(m))), never)
+            map_unary(
+                py,
+                a,
+                "S",
+                &[3, 3],
+                &[3],
+                None,
+                |m: &[T; 9]| Ok(so3::vee(&mat(m))),
+                never,
+            )
         };
         r.map(Bound::into_any)
     }
@@ -164,8 +158,17 @@ fn exp<'py>(
         a: &Bound<'py, PyArrayDyn<T>>,
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        map_unary(py, a, "w", &[3], &[3, 3], out, |w: &[T; 3]| Ok(flat(so3::exp(w))), never)
-            .map(Bound::into_any)
+        map_unary(
+            py,
+            a,
+            "w",
+            &[3],
+            &[3, 3],
+            out,
+            |w: &[T; 3]| Ok(flat(so3::exp(w))),
+            never,
+        )
+        .map(Bound::into_any)
     }
     dispatch!(w, "w", |a| go(py, &a, out))
 }
@@ -248,8 +251,17 @@ fn log<'py>(
         mode: Mode,
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        map_unary(py, a, "R", &[3, 3], &[3], out, |m: &[T; 9]| checked_log(m, mode), invalid::<T>("R"))
-            .map(Bound::into_any)
+        map_unary(
+            py,
+            a,
+            "R",
+            &[3, 3],
+            &[3],
+            out,
+            |m: &[T; 9]| checked_log(m, mode),
+            invalid,
+        )
+        .map(Bound::into_any)
     }
     let mode = mode(check)?;
     dispatch!(R, "R", |a| go(py, &a, mode, out))
@@ -332,7 +344,7 @@ fn axis_angle<'py>(
                 let (u, t) = so3::axis_angle(&r);
                 Ok([u[0], u[1], u[2], t])
             },
-            invalid::<T>("R"),
+            invalid,
         )?;
         split::<T, 4, 3>(py, &packed)
     }
@@ -345,8 +357,16 @@ fn broadcast(a: &[usize], b: &[usize], full_a: &[usize], full_b: &[usize]) -> Py
     let n = a.len().max(b.len());
     let mut s = vec![0usize; n];
     for k in 0..n {
-        let da = if k + a.len() >= n { a[k + a.len() - n] } else { 1 };
-        let db = if k + b.len() >= n { b[k + b.len() - n] } else { 1 };
+        let da = if k + a.len() >= n {
+            a[k + a.len() - n]
+        } else {
+            1
+        };
+        let db = if k + b.len() >= n {
+            b[k + b.len() - n]
+        } else {
+            1
+        };
         s[k] = if da == db || db == 1 {
             da
         } else if da == 1 {
@@ -419,12 +439,19 @@ fn from_axis_angle<'py>(
         let tc = arrays::c_order(tv);
         let us = chunks::<T, 3>(uc.as_slice().unwrap_or(&[]));
         let ts = tc.as_slice().unwrap_or(&[]);
-        let packed: Vec<[T; 4]> = us.iter().zip(ts).map(|(u, &t)| [u[0], u[1], u[2], t]).collect();
+        let packed: Vec<[T; 4]> = us
+            .iter()
+            .zip(ts)
+            .map(|(u, &t)| [u[0], u[1], u[2], t])
+            .collect();
         let res = new_array::<T>(py, &joined(&shape, &[3, 3]));
-        drive(py, &packed, chunks_mut::<T, 9>(fresh_slice(&res)), |p: &[T; 4]| {
-            so3::from_axis_angle(&[p[0], p[1], p[2]], p[3]).map(flat)
-        })
-        .map_err(|(i, e)| invalid::<T>("axis")(where_str("axis", i, &shape), e))?;
+        drive(
+            py,
+            &packed,
+            chunks_mut::<T, 9>(fresh_slice(&res)),
+            |p: &[T; 4]| so3::from_axis_angle(&[p[0], p[1], p[2]], p[3]).map(flat),
+        )
+        .map_err(|(i, e)| invalid(where_str("axis", i, &shape), e))?;
         Ok(res.into_any())
     }
     let weak = arrays::is_weak_scalar(angle);
@@ -473,7 +500,16 @@ fn is_rotation<'py>(
         tol: Option<f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let tol = tol.map_or(T::ROTATION_TOL, T::from_f64);
-        let r = map_unary(py, a, "R", &[3, 3], &[], None, |m: &[T; 9]| Ok([so3::is_rotation(&mat(m), tol)]), never)?;
+        let r = map_unary(
+            py,
+            a,
+            "R",
+            &[3, 3],
+            &[],
+            None,
+            |m: &[T; 9]| Ok([so3::is_rotation(&mat(m), tol)]),
+            never,
+        )?;
         scalar_if_0d(r)
     }
     dispatch!(R, "R", |a| go(py, &a, tol))
@@ -555,9 +591,21 @@ fn diagnostics<'py>(
 #[pyo3(signature = (R))]
 #[allow(non_snake_case)]
 fn nearest_rotation<'py>(py: Python<'py>, R: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    fn go<'py, T: Float>(py: Python<'py>, a: &Bound<'py, PyArrayDyn<T>>) -> PyResult<Bound<'py, PyAny>> {
-        map_unary(py, a, "R", &[3, 3], &[3, 3], None, |m: &[T; 9]| Ok(flat(so3::nearest_rotation(&mat(m)))), never)
-            .map(Bound::into_any)
+    fn go<'py, T: Float>(
+        py: Python<'py>,
+        a: &Bound<'py, PyArrayDyn<T>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        map_unary(
+            py,
+            a,
+            "R",
+            &[3, 3],
+            &[3, 3],
+            None,
+            |m: &[T; 9]| Ok(flat(so3::nearest_rotation(&mat(m)))),
+            never,
+        )
+        .map(Bound::into_any)
     }
     dispatch!(R, "R", |a| go(py, &a))
 }
@@ -574,6 +622,8 @@ pub fn register(parent: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(is_rotation, &m)?)?;
     m.add_function(wrap_pyfunction!(diagnostics, &m)?)?;
     m.add_function(wrap_pyfunction!(nearest_rotation, &m)?)?;
+    crate::so3_branch::register(&m)?;
+    crate::so3_jacobian::register(&m)?;
     parent.add_submodule(&m)?;
     Ok(())
 }

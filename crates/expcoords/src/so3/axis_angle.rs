@@ -23,10 +23,7 @@ pub fn axis_angle<T: Real>(r: &Mat3<T>) -> (Vec3<T>, T) {
     match unit_parts(r) {
         None => ([T::NAN; 3], T::NAN),
         Some((_, n, _)) if n == T::ZERO => ([T::ONE, T::ZERO, T::ZERO], T::ZERO),
-        Some((v, n, qw)) => (
-            [v[0] / n, v[1] / n, v[2] / n],
-            T::TWO * n.atan2(qw),
-        ),
+        Some((v, n, qw)) => ([v[0] / n, v[1] / n, v[2] / n], T::TWO * n.atan2(qw)),
     }
 }
 

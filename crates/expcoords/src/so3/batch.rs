@@ -19,7 +19,10 @@ fn same_len<A, B, T>(a: &[A], b: &[B]) -> Result<(), Error<T>> {
     if a.len() == b.len() {
         Ok(())
     } else {
-        Err(Error::Length { input: a.len(), output: b.len() })
+        Err(Error::Length {
+            input: a.len(),
+            output: b.len(),
+        })
     }
 }
 
@@ -78,10 +81,7 @@ pub fn nearest_rotation<T: Real>(r: &[Mat3<T>], out: &mut [Mat3<T>]) -> Result<(
 }
 
 /// [`super::axis_angle`] of each matrix.
-pub fn axis_angle<T: Real>(
-    r: &[Mat3<T>],
-    out: &mut [(Vec3<T>, T)],
-) -> Result<(), Error<T>> {
+pub fn axis_angle<T: Real>(r: &[Mat3<T>], out: &mut [(Vec3<T>, T)]) -> Result<(), Error<T>> {
     map(r, out, super::axis_angle)
 }
 

@@ -23,7 +23,10 @@ pub struct Diagnostics<T> {
 /// ```
 pub fn diagnostics<T: Real>(r: &Mat3<T>) -> Diagnostics<T> {
     if !r.iter().flatten().all(|x| x.is_finite()) {
-        return Diagnostics { defect: T::NAN, det: T::NAN };
+        return Diagnostics {
+            defect: T::NAN,
+            det: T::NAN,
+        };
     }
     let col = |j: usize| [r[0][j], r[1][j], r[2][j]];
     let dot = |a: &Vec3<T>, b: &Vec3<T>| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -41,7 +44,10 @@ pub fn diagnostics<T: Real>(r: &Mat3<T>) -> Diagnostics<T> {
         c[1][2] * c[2][0] - c[1][0] * c[2][2],
         c[1][0] * c[2][1] - c[1][1] * c[2][0],
     ];
-    Diagnostics { defect, det: dot(&c[0], &cross) }
+    Diagnostics {
+        defect,
+        det: dot(&c[0], &cross),
+    }
 }
 
 /// True when `r` is finite, det(r) > 0 and max|RᵀR − I| ≤ `tol`
@@ -71,7 +77,11 @@ pub fn is_rotation<T: Real>(r: &Mat3<T>, tol: T) -> bool {
 pub fn log_checked<T: Real>(r: &Mat3<T>, tol: T) -> Result<Vec3<T>, Invalid<T>> {
     let d = diagnostics(r);
     if d.det <= T::ZERO || d.defect > tol {
-        return Err(Invalid::NotRotation { det: d.det, defect: d.defect, tol });
+        return Err(Invalid::NotRotation {
+            det: d.det,
+            defect: d.defect,
+            tol,
+        });
     }
     Ok(log(r))
 }

@@ -33,7 +33,10 @@ pub fn exp<T: Real>(w: &Vec3<T>) -> Mat3<T> {
     let m = x.abs().max(y.abs()).max(z.abs());
     // Scale down huge vectors by an exact power of two so that |s|² cannot overflow.
     let (s, up) = if m > T::BIG {
-        ([x * T::SCALE_DOWN, y * T::SCALE_DOWN, z * T::SCALE_DOWN], T::SCALE_UP)
+        (
+            [x * T::SCALE_DOWN, y * T::SCALE_DOWN, z * T::SCALE_DOWN],
+            T::SCALE_UP,
+        )
     } else {
         (*w, T::ONE)
     };
@@ -66,6 +69,7 @@ pub(crate) fn series<T: Real>(x: T, y: T, z: T, t2: T) -> Mat3<T> {
 mod tests {
     use super::*;
 
+    #[allow(clippy::needless_range_loop)]
     fn orthogonality<T: Real>(r: &Mat3<T>) -> f64 {
         let mut worst: f64 = 0.0;
         for i in 0..3 {
@@ -107,7 +111,11 @@ mod tests {
 
     #[test]
     fn non_finite_gives_nan() {
-        for w in [[f64::NAN, 0.0, 0.0], [0.0, f64::INFINITY, 0.0], [0.0, 0.0, -f64::INFINITY]] {
+        for w in [
+            [f64::NAN, 0.0, 0.0],
+            [0.0, f64::INFINITY, 0.0],
+            [0.0, 0.0, -f64::INFINITY],
+        ] {
             assert!(exp(&w).iter().flatten().all(|v| v.is_nan()));
         }
     }

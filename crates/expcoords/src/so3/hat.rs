@@ -61,6 +61,7 @@ pub fn vee<T: Real>(s: &Mat3<T>) -> Vec3<T> {
 /// use expcoords::so3::{hat, skew_defect};
 /// assert_eq!(skew_defect(&hat(&[1.0f64, 2.0, 3.0])), (0.0, 3.0));
 /// ```
+#[allow(clippy::needless_range_loop)]
 pub fn skew_defect<T: Real>(s: &Mat3<T>) -> (T, T) {
     let mut defect = T::ZERO;
     let mut scale = T::ZERO;
@@ -120,7 +121,10 @@ mod tests {
     #[test]
     fn vee_of_non_skew_is_skew_part() {
         let s = [[1.0f64, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]];
-        assert_eq!(vee(&s), [(8.0 - 6.0) / 2.0, (3.0 - 7.0) / 2.0, (4.0 - 2.0) / 2.0]);
+        assert_eq!(
+            vee(&s),
+            [(8.0 - 6.0) / 2.0, (3.0 - 7.0) / 2.0, (4.0 - 2.0) / 2.0]
+        );
         assert!(vee_checked(&s, 1e-8).is_err());
         let nan = [[f64::NAN; 3]; 3];
         assert!(vee_checked(&nan, 1e-8).unwrap()[0].is_nan());

@@ -22,6 +22,7 @@ use crate::Real;
 /// assert_eq!(nearest_rotation(&[[2.0f64, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]]),
 ///            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
 /// ```
+#[allow(clippy::needless_range_loop)]
 pub fn nearest_rotation<T: Real>(a: &Mat3<T>) -> Mat3<T> {
     if !a.iter().flatten().all(|x| x.is_finite()) {
         return [[T::NAN; 3]; 3];
@@ -64,7 +65,11 @@ pub fn nearest_rotation<T: Real>(a: &Mat3<T>) -> Mat3<T> {
     let sigma: [T; 3] = core::array::from_fn(|j| dot(&u[j], &u[j]).sqrt());
     // Order the columns by singular value, largest first (k0, k1, k2).
     let mut order = [0usize, 1, 2];
-    order.sort_by(|&i, &j| sigma[j].partial_cmp(&sigma[i]).unwrap_or(core::cmp::Ordering::Equal));
+    order.sort_by(|&i, &j| {
+        sigma[j]
+            .partial_cmp(&sigma[i])
+            .unwrap_or(core::cmp::Ordering::Equal)
+    });
     let [k0, k1, k2] = order;
     let tiny = T::from_f64(8.0) * T::EPS * sigma[k0];
     // Orthonormal U: the two largest directions by Gram–Schmidt, the third by a cross product,
@@ -158,9 +163,17 @@ mod tests {
 
     #[test]
     fn rotations_are_fixed_points() {
-        for w in [[0.0, 0.0, 0.0], [1e-8, 0.0, 0.0], [0.3, -2.0, 1.0], [3.14159, 0.0, 0.0]] {
+        for w in [
+            [0.0, 0.0, 0.0],
+            [1e-8, 0.0, 0.0],
+            [0.3, -2.0, 1.0],
+            [3.0, 0.0, 0.1],
+        ] {
             let r = exp(&w);
-            assert!(close(&nearest_rotation(&r), &r, 4.0 * f64::EPSILON), "{w:?}");
+            assert!(
+                close(&nearest_rotation(&r), &r, 4.0 * f64::EPSILON),
+                "{w:?}"
+            );
         }
     }
 

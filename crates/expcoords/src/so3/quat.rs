@@ -14,21 +14,9 @@ pub(crate) fn matrix<T: Real>(w: T, x: T, y: T, z: T) -> Mat3<T> {
     let (xy, xz, yz) = (x * y, x * z, y * z);
     let (wx, wy, wz) = (w * x, w * y, w * z);
     [
-        [
-            T::ONE - two * (yy + zz),
-            two * (xy - wz),
-            two * (xz + wy),
-        ],
-        [
-            two * (xy + wz),
-            T::ONE - two * (xx + zz),
-            two * (yz - wx),
-        ],
-        [
-            two * (xz - wy),
-            two * (yz + wx),
-            T::ONE - two * (xx + yy),
-        ],
+        [T::ONE - two * (yy + zz), two * (xy - wz), two * (xz + wy)],
+        [two * (xy + wz), T::ONE - two * (xx + zz), two * (yz - wx)],
+        [two * (xz - wy), two * (yz + wx), T::ONE - two * (xx + yy)],
     ]
 }
 
