@@ -10,8 +10,8 @@ use pyo3::types::{PyFloat, PyInt, PyTuple};
 use rayon::prelude::*;
 
 use core::convert::Infallible;
-use expcoords::so3::{Invalid, Mat3};
 use expcoords::Real;
+use expcoords::so3::{Invalid, Mat3};
 
 /// Batches at least this long run with the GIL released.
 const DETACH_MIN: usize = 2048;
@@ -52,7 +52,7 @@ pub fn floats<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<Floats<'py>>
             return Err(PyTypeError::new_err(format!(
                 "`{name}` must be an array of real numbers, got dtype {}",
                 dtype.str()?
-            )))
+            )));
         }
     };
     if single {
@@ -288,14 +288,13 @@ where
         return Ok(res);
     };
     let arr = out_array::<U>(out, &oshape)?;
-    if arr.is_c_contiguous() {
-        if let Ok(mut rw) = arr.try_readwrite() {
-            if let Ok(s) = rw.as_slice_mut() {
-                drive(py, inp, chunks_mut::<U, O>(s), &f).map_err(fail)?;
-                drop(rw);
-                return Ok(arr);
-            }
-        }
+    if arr.is_c_contiguous()
+        && let Ok(mut rw) = arr.try_readwrite()
+        && let Ok(s) = rw.as_slice_mut()
+    {
+        drive(py, inp, chunks_mut::<U, O>(s), &f).map_err(fail)?;
+        drop(rw);
+        return Ok(arr);
     }
     // Non-contiguous or overlapping the input: compute first, then write.
     let mut tmp = vec![[U::default(); O]; inp.len()];

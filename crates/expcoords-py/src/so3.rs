@@ -3,16 +3,16 @@
 //! Each function: dtype dispatch, shape checks and the batch loop; the element functions are
 //! `expcoords::so3`'s.
 
-use expcoords::so3::{self, Invalid};
 use expcoords::Real;
+use expcoords::so3::{self, Invalid};
 use numpy::ndarray::IxDyn;
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::arrays::{
-    self, batch_shape, chunks, chunks_mut, drive, flat, floats, fresh_slice, invalid, joined,
-    map_unary, mat, never, new_array, scalar_if_0d, shape_str, where_str, Float, Floats,
+    self, Float, Floats, batch_shape, chunks, chunks_mut, drive, flat, floats, fresh_slice,
+    invalid, joined, map_unary, mat, never, new_array, scalar_if_0d, shape_str, where_str,
 };
 
 /// Skew-symmetric matrix of `w`: ``hat(w) @ b == cross(w, b)`` (MLS eq. 2.4).

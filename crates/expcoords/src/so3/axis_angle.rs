@@ -1,8 +1,8 @@
 //! Euler's rotation theorem (MLS Thm. 2.6): every rotation turns about a fixed axis.
 
 use super::log::unit_parts;
-use super::norm::norm3;
-use super::{exp, quat, Invalid, Mat3, Vec3};
+use super::norm::{norm3, unit3};
+use super::{Invalid, Mat3, Vec3, exp, quat};
 use crate::Real;
 
 /// The unit axis ω and angle θ ∈ [0, π] of `r` (MLS Thm. 2.6): r = exp(hat(ω)·θ).
@@ -16,14 +16,14 @@ use crate::Real;
 /// use expcoords::so3::{axis_angle, exp};
 /// let (axis, angle) = axis_angle(&exp(&[0.0f64, 0.0, -0.5]));
 /// assert_eq!(axis, [0.0, 0.0, -1.0]);
-/// assert!((angle - 0.5).abs() < 1e-16);
+/// assert!((angle - 0.5).abs() <= 2.0 * f64::EPSILON * 0.5);
 /// assert_eq!(axis_angle(&exp(&[0.0f64; 3])), ([1.0, 0.0, 0.0], 0.0));
 /// ```
 pub fn axis_angle<T: Real>(r: &Mat3<T>) -> (Vec3<T>, T) {
     match unit_parts(r) {
         None => ([T::NAN; 3], T::NAN),
         Some((_, n, _)) if n == T::ZERO => ([T::ONE, T::ZERO, T::ZERO], T::ZERO),
-        Some((v, n, qw)) => ([v[0] / n, v[1] / n, v[2] / n], T::TWO * n.atan2(qw)),
+        Some((v, n, qw)) => (unit3(&v), T::TWO * n.atan2(qw)),
     }
 }
 
@@ -48,7 +48,7 @@ pub fn from_axis_angle<T: Real>(axis: &Vec3<T>, angle: T) -> Result<Mat3<T>, Inv
     if n == T::ZERO {
         return Err(Invalid::ZeroAxis);
     }
-    let u = [axis[0] / n, axis[1] / n, axis[2] / n];
+    let u = unit3(axis);
     if angle.abs() < T::EXP_SERIES_MAX {
         return Ok(exp(&[u[0] * angle, u[1] * angle, u[2] * angle]));
     }

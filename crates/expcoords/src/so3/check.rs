@@ -1,6 +1,6 @@
 //! Is this a rotation? Diagnostics and the validated log.
 
-use super::{log, Invalid, Mat3, Vec3};
+use super::{Invalid, Mat3, Vec3, log};
 use crate::Real;
 
 /// How far a matrix is from SO(3).

@@ -1,6 +1,6 @@
 //! The exponential map so(3) → SO(3): Rodrigues' formula (MLS eq. 2.14, Prop. 2.4).
 
-use super::{quat, Mat3, Vec3};
+use super::{Mat3, Vec3, quat};
 use crate::Real;
 
 /// The rotation `exp(hat(w))`: by Rodrigues, R = I + A·W + B·W² with W = hat(w), θ = |w|,

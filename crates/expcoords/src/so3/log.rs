@@ -1,7 +1,7 @@
 //! The logarithm SO(3) → so(3): principal exponential coordinates (MLS Prop. 2.5).
 
 use super::norm::norm3;
-use super::{quat, Mat3, Vec3};
+use super::{Mat3, Vec3, quat};
 use crate::Real;
 
 /// The principal exponential coordinates of `r`: the w with |w| ∈ [0, π] and exp(hat(w)) = r

@@ -20,7 +20,7 @@ mod polar;
 mod quat;
 
 pub use axis_angle::{axis_angle, from_axis_angle};
-pub use check::{diagnostics, is_rotation, log_checked, Diagnostics};
+pub use check::{Diagnostics, diagnostics, is_rotation, log_checked};
 pub use error::{Error, Invalid};
 pub use exp::exp;
 pub use hat::{hat, skew_defect, vee, vee_checked};

@@ -7,8 +7,14 @@ use crate::Real;
 /// a = U·Σ·Vᵀ (the polar factor, with the smallest singular direction flipped when det a < 0;
 /// Higham, *Functions of Matrices* §8.1; Sophus `makeRotationMatrix`).
 ///
-/// The SVD is a one-sided Jacobi iteration (at most [`Real::JACOBI_SWEEPS`] sweeps; it converges
-/// quadratically, so the loop always ends), accurate to a few eps for well-conditioned input.
+/// Two routes, both bounded loops (no input can hang them):
+/// * det a > 0 and max|aᵀa − I| ≤ 1/2 (the usual case: a rotation with noise): Newton's polar
+///   iteration X ← (X + X⁻ᵀ)/2 (Higham 1986), quadratically convergent from such a start and
+///   backward stable, so a rotation is a fixed point to an eps and noisy input lands within a
+///   few eps of the exact polar factor;
+/// * otherwise (reflections, shears, rank-deficient): the SVD by a one-sided Jacobi iteration
+///   (at most [`Real::JACOBI_SWEEPS`] sweeps; quadratic convergence).
+///
 /// Non-finite input gives an all-NaN matrix and never enters the iteration. Rank-deficient input
 /// completes the missing directions deterministically (the zero matrix gives the identity).
 ///
@@ -22,11 +28,55 @@ use crate::Real;
 /// assert_eq!(nearest_rotation(&[[2.0f64, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]]),
 ///            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
 /// ```
-#[allow(clippy::needless_range_loop)]
 pub fn nearest_rotation<T: Real>(a: &Mat3<T>) -> Mat3<T> {
     if !a.iter().flatten().all(|x| x.is_finite()) {
         return [[T::NAN; 3]; 3];
     }
+    let d = super::diagnostics(a);
+    if d.det > T::ZERO
+        && d.defect <= T::HALF
+        && let Some(q) = newton(a)
+    {
+        return q;
+    }
+    jacobi(a)
+}
+
+/// Newton's iteration for the orthogonal polar factor, X ← (X + X⁻ᵀ)/2, X⁻ᵀ = cof(X)/det X.
+/// Stops when an update changes no entry by more than 2·eps (then once more, to settle the
+/// last rounding), or gives up (`None`) after 12 steps.
+fn newton<T: Real>(a: &Mat3<T>) -> Option<Mat3<T>> {
+    let mut x = *a;
+    let mut settled = false;
+    for _ in 0..12 {
+        let c = |j: usize| [x[0][j], x[1][j], x[2][j]];
+        let (c0, c1, c2) = (c(0), c(1), c(2));
+        // Columns of the cofactor matrix: c1×c2, c2×c0, c0×c1.
+        let k = [cross(&c1, &c2), cross(&c2, &c0), cross(&c0, &c1)];
+        let det = dot(&c0, &k[0]);
+        if det.is_nan() || det <= T::ZERO || !det.is_finite() {
+            return None;
+        }
+        let mut change = T::ZERO;
+        let mut next = x;
+        for (i, row) in next.iter_mut().enumerate() {
+            for (j, e) in row.iter_mut().enumerate() {
+                *e = T::HALF * x[i][j] + T::HALF * (k[j][i] / det);
+                change = change.max((*e - x[i][j]).abs());
+            }
+        }
+        x = next;
+        if settled {
+            return Some(x);
+        }
+        settled = change <= T::TWO * T::EPS;
+    }
+    None
+}
+
+/// The polar factor with the determinant fix from a one-sided Jacobi SVD.
+#[allow(clippy::needless_range_loop)]
+fn jacobi<T: Real>(a: &Mat3<T>) -> Mat3<T> {
     // Columns of a·V (converging to U·Σ) and of V, stored as column vectors.
     let scale = a.iter().flatten().fold(T::ZERO, |m, x| m.max(x.abs()));
     if scale == T::ZERO {
@@ -104,11 +154,7 @@ fn identity<T: Real>() -> Mat3<T> {
 }
 
 fn delta<T: Real>(i: usize, j: usize) -> T {
-    if i == j {
-        T::ONE
-    } else {
-        T::ZERO
-    }
+    if i == j { T::ONE } else { T::ZERO }
 }
 
 fn dot<T: Real>(a: &Vec3<T>, b: &Vec3<T>) -> T {

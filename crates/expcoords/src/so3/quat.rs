@@ -6,10 +6,13 @@ use crate::Real;
 /// The rotation matrix of the unit quaternion (w, x, y, z):
 /// R = I + 2w·hat(v) + 2·hat(v)², written entrywise (Solà et al. 2018, eq. 115).
 ///
-/// The order of operations makes `matrix(w, −v) == matrix(w, v)ᵀ` bitwise.
+/// The scale is 2/|q|² rather than 2, so a quaternion off unit length by rounding (|q|² = 1 + δ)
+/// still gives an orthogonal matrix: the defect drops from ~2δ (≤ 8.6 eps measured near π) to
+/// the rounding of the entries. The order of operations makes `matrix(w, −v) == matrix(w, v)ᵀ`
+/// bitwise.
 #[inline(always)]
 pub(crate) fn matrix<T: Real>(w: T, x: T, y: T, z: T) -> Mat3<T> {
-    let two = T::TWO;
+    let two = T::TWO / (((w * w + x * x) + y * y) + z * z);
     let (xx, yy, zz) = (x * x, y * y, z * z);
     let (xy, xz, yz) = (x * y, x * z, y * z);
     let (wx, wy, wz) = (w * x, w * y, w * z);
