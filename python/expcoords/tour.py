@@ -1,0 +1,392 @@
+"""``expcoords tour``: the lecture on exponential coordinates (Murray, Li & Sastry §2.2), computed.
+
+Every number printed is computed live: rotations, logarithms, axes and diagnostics by
+:mod:`expcoords.so3`; numpy only forms the residuals that check the lecture's statements, the
+truncated power series, and (for teaching, section IV) the textbook arccos logarithm, which the
+library deliberately does not use.
+
+The output is deterministic for a given seed.  :func:`lines` returns it as a list of strings,
+:func:`run` writes it to a stream.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from collections.abc import Callable, Iterable
+from typing import Any, TextIO
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from expcoords import so3
+
+__all__ = ["lines", "random_rotation", "run", "textbook_log"]
+
+F64 = NDArray[np.float64]
+
+#: The seed's skew-symmetric example matrix.
+SEED_S = ((0.0, 1.0, 2.0), (-1.0, 0.0, 3.0), (-2.0, -3.0, 0.0))
+#: Axis of the general exact half turn of section IV (first non-zero component negative).
+HALF_TURN_AXIS = (-2.0 / 3.0, 1.0 / 3.0, 2.0 / 3.0)
+#: Axis of the precision examples of section VII.
+PRECISION_AXIS = (1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0)
+
+
+# ------------------------------------------------------------------------------------ helpers
+
+
+def _f64(x: Any) -> F64:
+    return np.asarray(x, dtype=np.float64)
+
+
+def _g(x: Any, digits: int = 6) -> str:
+    """A number with ``digits`` significant digits (``digits=0``: shortest round-trip repr)."""
+    v = float(x) + 0.0  # +0.0 turns -0.0 into 0.0
+    if digits == 0:
+        return repr(v)
+    return f"{v:.{digits}g}"
+
+
+def _v(x: Any, digits: int = 6) -> str:
+    """A vector as ``(x, y, z)``."""
+    return "(" + ", ".join(_g(c, digits) for c in _f64(x).ravel()) + ")"
+
+
+def _e(x: Any) -> str:
+    """A residual."""
+    return f"{float(x):.1e}"
+
+
+def _maxabs(x: ArrayLike) -> float:
+    return float(np.max(np.abs(_f64(x))))
+
+
+def _diff(a: ArrayLike, b: ArrayLike) -> str:
+    return _e(_maxabs(_f64(a) - _f64(b)))
+
+
+def _matrix(m: ArrayLike, indent: str, digits: int = 4) -> list[str]:
+    rows = [[_g(c, digits) for c in row] for row in _f64(m)]
+    width = max(len(c) for row in rows for c in row)
+    return [indent + "[ " + "  ".join(c.rjust(width) for c in row) + " ]" for row in rows]
+
+
+def _rng(seed: int, section: int) -> np.random.Generator:
+    """An independent generator per section, so that sections do not depend on each other."""
+    return np.random.default_rng([seed, section])
+
+
+def _unit(rng: np.random.Generator) -> F64:
+    u = rng.standard_normal(3)
+    return _f64(u / np.linalg.norm(u))
+
+
+def random_rotation(seed: int = 0) -> F64:
+    """The random rotation of section VI: ``so3.nearest_rotation`` of a Gaussian 3×3 matrix."""
+    return _f64(so3.nearest_rotation(_rng(seed, 6).standard_normal((3, 3))))
+
+
+def textbook_log(r: ArrayLike) -> tuple[float, F64]:
+    """Prop. 2.5's construction, written out by hand (for teaching; do not compute with it).
+
+    θ = arccos((tr R − 1)/2) and ω = (r32 − r23, r13 − r31, r21 − r12)/(2 sin θ).  Returns
+    ``(θ, θω)``; at θ = 0 it returns ``(0, 0)`` (ω is arbitrary) as textbook code does.
+    """
+    m = _f64(r)
+    theta = math.acos(min(1.0, max(-1.0, (float(np.trace(m)) - 1.0) / 2.0)))
+    if theta == 0.0:
+        return 0.0, np.zeros(3)
+    skew = np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]])
+    omega = skew / (2.0 * math.sin(theta))
+    return theta, _f64(theta * omega)
+
+
+# ----------------------------------------------------------------------------------- sections
+
+
+def _header(seed: int) -> list[str]:
+    try:
+        from importlib.metadata import version
+
+        ver = version("expcoords")
+    except Exception:
+        ver = "(version unknown)"
+    return [
+        "expcoords tour: exponential coordinates of rotations (Murray, Li & Sastry, §2.2)",
+        f"expcoords {ver}, numpy {np.__version__}, seed {seed}; every rotation, logarithm and "
+        "diagnostic",
+        "below is computed live by expcoords.so3 (numpy only forms residuals and the textbook "
+        "formulas).",
+        "Conventions: column vectors, active rotations, R = exp(hat(w)), w = θω with |ω| = 1.",
+    ]
+
+
+def _skew(seed: int) -> list[str]:
+    rng = _rng(seed, 1)
+    a = np.array([1.0, 2.0, 3.0])
+    ha = _f64(so3.hat(a))
+    out = ["", "I. Skew-symmetric matrices, so(3) = {S : Sᵀ = −S}"]
+    lead = f"  a = {_v(a)}   so3.hat(a) = "
+    mat = _matrix(ha, "", 3)
+    out.append(lead + mat[0])
+    out += [" " * len(lead) + row for row in mat[1:]]
+    out.append(
+        f"  so3.vee(so3.hat(a)) = {_v(so3.vee(ha))};  hat(a)ᵀ = −hat(a): "
+        f"{bool(np.array_equal(ha.T, -ha))};  diagonal zero: {bool(not np.diag(ha).any())}"
+    )
+    s = _f64(SEED_S)
+    vs = _f64(so3.vee(s))
+    out += [
+        f"  the seed's example S = [[0, 1, 2], [-1, 0, 3], [-2, -3, 0]]: "
+        f"Sᵀ = −S: {bool(np.array_equal(s.T, -s))},",
+        f"    so3.vee(S) = {_v(vs)}, so3.hat(so3.vee(S)) = S: "
+        f"{bool(np.array_equal(_f64(so3.hat(vs)), s))}",
+    ]
+    b = rng.standard_normal(3)
+    out.append(
+        f"  cross product: b = {_v(b, 4)}: max |hat(a) b − a × b| = {_diff(ha @ b, np.cross(a, b))}"
+    )
+    v, w = rng.standard_normal(3), rng.standard_normal(3)
+    out.append(
+        f"  linearity, random v, w: max |hat(v + w) − (hat(v) + hat(w))| = "
+        f"{_diff(so3.hat(v + w), _f64(so3.hat(v)) + _f64(so3.hat(w)))}"
+    )
+    a = rng.standard_normal(3)
+    ha = _f64(so3.hat(a))
+    n2 = float(a @ a)
+    h2 = ha @ ha
+    h3 = h2 @ ha
+    out += [
+        f"  Lemma 2.3, random a = {_v(a, 4)} (|a|² = {_g(n2, 5)}):",
+        f"    1) max |hat(a)² − (a aᵀ − |a|² I)| = {_diff(h2, np.outer(a, a) - n2 * np.eye(3))}",
+        f"    2) max |hat(a)³ + |a|² hat(a)|     = {_diff(h3, -n2 * ha)}",
+        f"       so hat(a)⁵ = hat(a)³ hat(a)² = |a|⁴ hat(a): max residual "
+        f"{_diff(h3 @ h2, n2 * n2 * ha)}",
+    ]
+    return out
+
+
+def _series(seed: int) -> list[str]:
+    w = np.array([0.3, -1.2, 2.0])
+    theta = float(np.linalg.norm(w))
+    big = _f64(so3.hat(w))
+    r = _f64(so3.exp(w))
+
+    def residuals(m: F64, target: F64, nmax: int) -> list[float]:
+        """max |Σ_{k<n} m^k/k! − target| for n = 1 .. nmax."""
+        term, total, res = np.eye(3), np.zeros((3, 3)), []
+        for k in range(nmax):
+            total = total + term
+            res.append(_maxabs(total - target))
+            term = term @ m / (k + 1)
+        return res
+
+    res = residuals(big, r, 30)
+    picks = (1, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26)
+    cells = [f"n={n:<2d} {_e(res[n - 1])}" for n in picks]
+    out = [
+        "",
+        "II. Rodrigues' formula vs the power series e^{hat(w)} = Σ_k hat(w)^k / k!",
+        f"  w = {_v(w)}, θ = |w| = {_g(theta, 5)}: max |Σ_(k<n) hat(w)^k/k! − so3.exp(w)|",
+    ]
+    for i in range(0, len(cells), 5):
+        out.append("    " + "   ".join(cells[i : i + 5]))
+    omega = w / theta
+    wh = _f64(so3.hat(omega))
+    rod = np.eye(3) + math.sin(theta) * wh + (1.0 - math.cos(theta)) * (wh @ wh)
+    out.append(
+        f"  Rodrigues by hand, I + sin θ ω̂ + (1 − cos θ) ω̂²: max |· − so3.exp(w)| = {_diff(rod, r)}"
+    )
+    w30 = np.array([0.0, 18.0, 24.0])  # θ = 30
+    res30 = residuals(_f64(so3.hat(w30)), _f64(so3.exp(w30)), 140)
+    out += [
+        f"  θ = 30, w = {_v(w30)}: the series bottoms out at {_e(min(res30))} (terms up to",
+        f"    30³⁰/30! ≈ {_g(30.0**30 / math.factorial(30), 2)} cancel); "
+        f"so3.exp(w) (Rodrigues) has defect max |RᵀR − I| = "
+        f"{_e(so3.diagnostics(so3.exp(w30))[0])}",
+    ]
+    return out
+
+
+def _prop24(seed: int) -> list[str]:
+    rng = _rng(seed, 3)
+    cases: list[tuple[str, F64]] = [
+        ("(0.1, 0.2, 0.3)", np.array([0.1, 0.2, 0.3])),
+        ("(0, 0, π)", np.array([0.0, 0.0, math.pi])),
+        ("1e-9 · random unit", 1e-9 * _unit(rng)),
+        ("random, |w| = 3", 3.0 * _unit(rng)),
+        ("1e4 · (3, −4, 12)/13", 1e4 * np.array([3.0, -4.0, 12.0]) / 13.0),
+        ("(1e154, 1e154, 1e154)", np.full(3, 1e154)),
+        ("(1e300, −1e300, 1e300)", np.array([1e300, -1e300, 1e300])),
+    ]
+    out = [
+        "",
+        "III. Prop 2.4: exp(hat(w)) ∈ SO(3) for every w (so3.diagnostics: defect max |RᵀR − I|)",
+        f"  {'w':<24}{'defect':>10}   {'det R':<20}{'max |exp(−w) − exp(w)ᵀ|':>26}",
+    ]
+    for label, w in cases:
+        r = _f64(so3.exp(w))
+        defect, det = so3.diagnostics(r)
+        out.append(
+            f"  {label:<24}{_e(defect):>10}   {_g(det, 17):<20}{_diff(so3.exp(-w), r.T):>26}"
+        )
+    out.append(
+        "  (|w|² overflows for (1e154, 1e154, 1e154); the library takes |w| by a scaled hypot)"
+    )
+    return out
+
+
+def _prop25(seed: int) -> list[str]:
+    w = np.array([0.5, -0.4, 1.1])
+    r = _f64(so3.exp(w))
+    theta, tw = textbook_log(r)
+    lg = _f64(so3.log(r))
+    out = [
+        "",
+        "IV. Prop 2.5: every R ∈ SO(3) is exp(hat(ω) θ); the construction, by hand in numpy",
+        "  θ = arccos((tr R − 1)/2),  ω = (r32 − r23, r13 − r31, r21 − r12) / (2 sin θ)",
+        f"  R = so3.exp{_v(w)}: tr R = {_g(np.trace(r), 10)}, θ = {_g(theta, 10)},",
+        f"    textbook θω = {_v(tw, 10)}",
+        f"    so3.log(R) = {_v(lg, 10)};  max |θω − so3.log(R)| = {_diff(tw, lg)}",
+    ]
+    eye = np.eye(3)
+    axis, angle = so3.axis_angle(eye)
+    out += [
+        "  θ = 0 (R = I): sin θ = 0 and ω is arbitrary: the singularity at I.",
+        f"    so3.log(I) = {_v(so3.log(eye))};  so3.axis_angle(I) = axis {_v(axis)}, "
+        f"angle {_g(angle)} (documented)",
+        "  θ = π (HW1): sin θ = 0 again and both ±ω work; use R + I = 2ωωᵀ (R is symmetric).",
+    ]
+    d = np.diag([1.0, -1.0, -1.0])
+    _, td = textbook_log(d)
+    ld = _f64(so3.log(d))
+    out += [
+        f"    R = diag(1, −1, −1): textbook θω = {_v(td)} (skew part 0: wrong, exp of it is I)",
+        f"      so3.log(diag(1, -1, -1)) = {_v(ld, 0)}",
+        f"      max |exp(log R) − R| = {_diff(so3.exp(ld), d)}, "
+        f"max |exp(−log R) − R| = {_diff(so3.exp(-ld), d)}",
+    ]
+    u = _f64(HALF_TURN_AXIS)
+    h = 2.0 * np.outer(u, u) - np.eye(3)  # exactly symmetric, so an exact half turn
+    lh = _f64(so3.log(h))
+    hand = h + np.eye(3)  # = 2ωωᵀ: the column of the largest diagonal entry is ∝ ω
+    j = int(np.argmax(np.diag(hand)))
+    om = hand[:, j] / math.sqrt(2.0 * hand[j, j])
+    out += [
+        f"    R = 2uuᵀ − I, u = (−2, 1, 2)/3 (symmetric): by hand ω = ±{_v(om, 4)}",
+        f"      so3.log(half turn) = {_v(lh, 0)}",
+        f"        = π·{_v(lh / math.pi, 4)} = −πu;  max |exp(log R) − R| = {_diff(so3.exp(lh), h)}",
+        "    sign rule: at exactly θ = π the first non-zero component of so3.log(R) is positive:",
+    ]
+    z = np.array([[-1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, -1.0, 0.0]])
+    lz = _f64(so3.log(z))
+    ax, an = so3.axis_angle(z)
+    out += [
+        f"      R = [[-1, 0, 0], [0, 0, -1], [0, -1, 0]]: so3.log(R) = {_v(lz, 10)}",
+        f"        so3.axis_angle(R) = axis {_v(ax, 6)}, angle {_g(an, 0)}",
+    ]
+    return out
+
+
+def _nonunique(seed: int) -> list[str]:
+    omega = _unit(_rng(seed, 5))
+    theta = 2.0
+    r = _f64(so3.exp(theta * omega))
+    out = [
+        "",
+        "V. exp is onto but not one-to-one: θ' = θ + 2πk, and (ω', θ') = (−ω, 2π − θ)",
+        f"  ω = {_v(omega, 5)} (random), θ = {_g(theta)}, R = exp(θω):",
+    ]
+    cells = []
+    logs = []
+    for k in (-2, -1, 1, 3):
+        wk = (theta + 2.0 * math.pi * k) * omega
+        cells.append(f"k={k:+d} {_diff(so3.exp(wk), r)}")
+        logs.append(_f64(so3.log(so3.exp(wk))))
+    out.append("    max |exp((θ + 2πk)ω) − R|:  " + ",  ".join(cells))
+    wm = -(2.0 * math.pi - theta) * omega
+    logs.append(_f64(so3.log(so3.exp(wm))))
+    out.append(f"    max |exp(−ω(2π − θ)) − R| = {_diff(so3.exp(wm), r)}")
+    worst = max(_maxabs(lg - theta * omega) for lg in logs)
+    out.append(
+        f"    so3.log of all five is the principal w = θω (|w| ≤ π): max |log − θω| = {_e(worst)}"
+    )
+    return out
+
+
+def _euler(seed: int) -> list[str]:
+    r = random_rotation(seed)
+    axis, angle = so3.axis_angle(r)
+    ax = _f64(axis)
+    th = float(angle)
+    out = [
+        "",
+        "VI. Euler's theorem (Thm 2.6): every R ∈ SO(3) turns by θ about a fixed axis ω",
+        "  R = so3.nearest_rotation(random Gaussian 3×3):",
+        *_matrix(r, "    ", 6),
+        f"  so3.axis_angle(R): axis ω = {_v(ax, 10)}, angle θ = {_g(th, 10)}",
+        f"    Rω = ω: max |Rω − ω| = {_diff(r @ ax, ax)};  "
+        f"so3.from_axis_angle(ω, θ) = R: max diff {_diff(so3.from_axis_angle(ax, th), r)}",
+        f"    θω = so3.log(R): max diff {_diff(th * ax, so3.log(r))};  "
+        f"so3.is_rotation(R): {bool(so3.is_rotation(r))}",
+    ]
+    return out
+
+
+def _precision(seed: int) -> list[str]:
+    u = _f64(PRECISION_AXIS)
+    out = [
+        "",
+        "VII. Where the textbook formula loses digits, and why so3.log does not use it",
+        "  R = so3.exp(w), w = θu, u = (1, 2, 2)/3 (built exactly: the true log is w to rounding);",
+        "  error = |w_est − w| in rad",
+    ]
+    for label, theta in (("π − 1e-7", math.pi - 1e-7), ("1e-9", 1e-9)):
+        w = theta * u
+        r = _f64(so3.exp(w))
+        t_theta, t_w = textbook_log(r)
+        err_t = float(np.linalg.norm(t_w - w))
+        err_l = float(np.linalg.norm(_f64(so3.log(r)) - w))
+        out.append(
+            f"  θ = {label:<9} arccos: θ = {_g(t_theta, 17):<19} error {_e(err_t)}"
+            f" ({_g(err_t / theta, 2)} rel);  so3.log: {_e(err_l)}"
+        )
+    out += [
+        "  Near π, arccos has infinite slope at −1 and 1/(2 sin θ) magnifies the error;",
+        "  near 0, tr R = 3 − θ² rounds to 3 and arccos gives θ = 0.",
+        "  so3.log instead takes Shepperd's quaternion (q_w, v) (largest pivot: no cancellation)",
+        "  and θ = 2·atan2(|v|, q_w): no arccos anywhere.",
+    ]
+    return out
+
+
+_SECTIONS: tuple[Callable[[int], list[str]], ...] = (
+    _skew,
+    _series,
+    _prop24,
+    _prop25,
+    _nonunique,
+    _euler,
+    _precision,
+)
+
+
+def lines(seed: int = 0) -> list[str]:
+    """The tour, one string per output line."""
+    out = _header(seed)
+    with np.errstate(all="ignore"):  # a NaN would show in the output; no warnings on stderr
+        for section in _SECTIONS:
+            out += section(seed)
+    return out
+
+
+def run(file: TextIO | None = None, seed: int = 0) -> None:
+    """Write the tour to ``file`` (default: ``sys.stdout``)."""
+    stream = sys.stdout if file is None else file
+    _write(stream, lines(seed))
+
+
+def _write(stream: TextIO, text: Iterable[str]) -> None:
+    for line in text:
+        stream.write(line + "\n")
