@@ -201,8 +201,9 @@ fn checked_log<T: Real>(m: &[T; 9], mode: Mode) -> Result<[T; 3], Invalid<T>> {
     }
 }
 
-/// Principal exponential coordinates of rotation matrices: the w with |w| in [0, π] and
-/// ``exp(w) == R`` (MLS Prop. 2.5).
+/// Principal exponential coordinates of rotation matrices (MLS Prop. 2.5).
+///
+/// The w with |w| in [0, π] and ``exp(w) == R``.
 ///
 /// Not the board formula θ = arccos((tr R - 1)/2) (it loses every digit near π and at tiny
 /// angles): Shepperd's quaternion with the largest pivot, θ = 2 atan2(|v|, q_w), and for
@@ -564,11 +565,13 @@ fn diagnostics<'py>(
     dispatch!(R, "R", |a| go(py, &a))
 }
 
-/// The rotation nearest to each matrix (Frobenius norm): the polar factor
-/// ``U diag(1, 1, det(U V^T)) V^T`` of the SVD ``R = U S V^T``.
+/// The rotation nearest to each matrix in the Frobenius norm.
 ///
-/// A one-sided Jacobi SVD in Rust (at most 16 sweeps, so it always ends); non-finite input
-/// gives NaN and never reaches the SVD; rank-deficient input completes the missing directions
+/// The polar factor ``U diag(1, 1, det(U V^T)) V^T`` of the SVD ``R = U S V^T``. Near a
+/// rotation (det > 0, max|R^T R - I| <= 1/2) by Newton's polar iteration X <- (X + X^-T)/2
+/// (at most 12 steps; a rotation is a fixed point to an eps); otherwise by a one-sided Jacobi
+/// SVD (at most 16 sweeps). Both loops are bounded, so no input can hang; non-finite input
+/// gives NaN and never reaches either; rank-deficient input completes the missing directions
 /// deterministically (the zero matrix gives the identity).
 ///
 /// Parameters
