@@ -14,6 +14,9 @@
 //! (`[T; 3]` vectors, row-major `[[T; 3]; 3]` matrices), never panics, and has a batch form
 //! over slices in [`so3::batch`].
 //!
+//! The doctests of the crate README run too:
+#![doc = include_str!("../README.md")]
+//!
 //! ```
 //! use expcoords::so3;
 //! let w = [0.1f64, -0.2, 0.3];
@@ -28,3 +31,8 @@ mod real;
 pub mod so3;
 
 pub use real::Real;
+
+/// The crate README's examples, run as doctests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
