@@ -92,3 +92,79 @@ pub fn diagnostics<T: Real>(
 ) -> Result<(), Error<T>> {
     map(r, out, super::diagnostics)
 }
+
+/// Checks that two inputs and an output have one length.
+fn same_len3<A, B, C, T>(a: &[A], b: &[B], out: &[C]) -> Result<(), Error<T>> {
+    same_len(a, b)?;
+    same_len(a, out)
+}
+
+/// [`super::log_branch`] of each matrix with its own branch index.
+///
+/// ```
+/// use expcoords::so3::{self, batch};
+/// let r = [so3::exp(&[0.0f64, 0.0, 0.5]); 2];
+/// let mut out = [[0.0; 3]; 2];
+/// batch::log_branch(&r, &[0, -1], &mut out).unwrap();
+/// assert_eq!(out[1], so3::log_branch(&r[1], -1));
+/// ```
+pub fn log_branch<T: Real>(r: &[Mat3<T>], k: &[i64], out: &mut [Vec3<T>]) -> Result<(), Error<T>> {
+    same_len3(r, k, out)?;
+    for ((o, m), &k) in out.iter_mut().zip(r).zip(k) {
+        *o = super::log_branch(m, k);
+    }
+    Ok(())
+}
+
+/// [`super::log_near`] of each matrix with its own reference.
+pub fn log_near<T: Real>(
+    r: &[Mat3<T>],
+    reference: &[Vec3<T>],
+    out: &mut [Vec3<T>],
+) -> Result<(), Error<T>> {
+    same_len3(r, reference, out)?;
+    for ((o, m), w) in out.iter_mut().zip(r).zip(reference) {
+        *o = super::log_near(m, w);
+    }
+    Ok(())
+}
+
+/// [`super::unwrap`] of consecutive lanes of `lane` vectors each (`w.len()` a multiple of
+/// `lane`; a `lane` of 0 needs an empty `w`), in place.
+///
+/// ```
+/// use expcoords::so3::batch;
+/// let mut w = [[0.0f64, 0.0, 3.0], [0.0, 0.0, -3.0], [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0]];
+/// batch::unwrap(&mut w, 2).unwrap();
+/// assert!((w[1][2] - (2.0 * std::f64::consts::PI - 3.0)).abs() < 1e-15);
+/// assert_eq!(w[3], [-1.0, 0.0, 0.0]);
+/// ```
+pub fn unwrap<T: Real>(w: &mut [Vec3<T>], lane: usize) -> Result<(), Error<T>> {
+    if lane == 0 || !w.len().is_multiple_of(lane) {
+        if w.is_empty() {
+            return Ok(());
+        }
+        return Err(Error::Length {
+            input: w.len(),
+            output: lane,
+        });
+    }
+    for seq in w.chunks_mut(lane) {
+        super::unwrap(seq);
+    }
+    Ok(())
+}
+
+/// [`super::equivalent`] of each pair.
+pub fn equivalent<T: Real>(
+    w1: &[Vec3<T>],
+    w2: &[Vec3<T>],
+    out: &mut [bool],
+    tol: Option<T>,
+) -> Result<(), Error<T>> {
+    same_len3(w1, w2, out)?;
+    for ((o, a), b) in out.iter_mut().zip(w1).zip(w2) {
+        *o = super::equivalent(a, b, tol);
+    }
+    Ok(())
+}

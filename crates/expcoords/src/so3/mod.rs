@@ -10,6 +10,7 @@
 
 mod axis_angle;
 pub mod batch;
+mod branch;
 mod check;
 mod error;
 mod exp;
@@ -20,6 +21,9 @@ mod polar;
 mod quat;
 
 pub use axis_angle::{axis_angle, from_axis_angle};
+pub use branch::{
+    angle_between, equivalent, equivalent_tol, log_branch, log_near, nearest_equivalent, unwrap,
+};
 pub use check::{diagnostics, is_rotation, log_checked, Diagnostics};
 pub use error::{Error, Invalid};
 pub use exp::exp;
