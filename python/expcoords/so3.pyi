@@ -11,12 +11,16 @@ _Check: TypeAlias = Literal["raise", "project", "none"]
 __all__ = [
     "axis_angle",
     "diagnostics",
+    "equivalent",
     "exp",
     "from_axis_angle",
     "hat",
     "is_rotation",
     "log",
+    "log_branch",
+    "log_near",
     "nearest_rotation",
+    "unwrap",
     "vee",
 ]
 
@@ -43,5 +47,20 @@ def diagnostics(R: npt.ArrayLike) -> tuple[_Floats, _Floats]: ...
 def nearest_rotation(R: npt.ArrayLike) -> _Floats: ...
 
 # --- branch structure (log_branch, log_near, unwrap, equivalent) ---
+@overload
+def log_branch(R: _F32, k: npt.ArrayLike, check: _Check = "raise") -> _F32: ...
+@overload
+def log_branch(R: npt.ArrayLike, k: npt.ArrayLike, check: _Check = "raise") -> _Floats: ...
+@overload
+def log_near(R: _F32, reference: _F32, check: _Check = "raise") -> _F32: ...
+@overload
+def log_near(R: npt.ArrayLike, reference: npt.ArrayLike, check: _Check = "raise") -> _Floats: ...
+@overload
+def unwrap(w: _F32, axis: int = -2) -> _F32: ...
+@overload
+def unwrap(w: npt.ArrayLike, axis: int = -2) -> _Floats: ...
+def equivalent(
+    w1: npt.ArrayLike, w2: npt.ArrayLike, tol: float | None = None
+) -> npt.NDArray[np.bool_]: ...
 
 # --- Jacobians ---

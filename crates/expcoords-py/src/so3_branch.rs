@@ -1,8 +1,568 @@
 //! The branch structure of exponential coordinates (issue: log_branch, log_near, unwrap, equivalent).
+//!
+//! Shapes, broadcasting and dtypes here; every element function is `expcoords::so3`'s.
 
+use core::convert::Infallible;
+
+use expcoords::so3::{self, Invalid};
+use expcoords::Real;
+use numpy::ndarray::{ArrayViewD, CowArray, IxDyn};
+use numpy::{
+    PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods,
+};
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyInt};
+use rayon::prelude::*;
+
+use crate::arrays::{
+    batch_shape, c_order, chunks, chunks_mut, drive, fresh_slice, invalid, joined, mat, new_array,
+    scalar_if_0d, shape_str, where_str, Float, Floats,
+};
+
+/// Unwrapping runs with the GIL released from this many vectors, on rayon's pool from
+/// `PARALLEL_MIN` (whole lanes per task, about `CHUNK` vectors each).
+const DETACH_MIN: usize = 2048;
+const PARALLEL_MIN: usize = 32768;
+const CHUNK: usize = 8192;
+
+#[derive(Clone, Copy)]
+enum Mode {
+    Raise,
+    Project,
+    Unchecked,
+}
+
+fn mode(check: &str) -> PyResult<Mode> {
+    match check {
+        "raise" => Ok(Mode::Raise),
+        "project" => Ok(Mode::Project),
+        "none" => Ok(Mode::Unchecked),
+        _ => Err(PyValueError::new_err(format!(
+            "`check` must be 'raise', 'project' or 'none', got {check:?}"
+        ))),
+    }
+}
+
+/// The rotation an element function works on, validated or projected as `mode` says.
+fn rotation<T: Real>(m: &[T; 9], mode: Mode) -> Result<so3::Mat3<T>, Invalid<T>> {
+    let r = mat(m);
+    match mode {
+        Mode::Raise => so3::log_checked(&r, T::ROTATION_TOL).map(|_| r),
+        Mode::Project => Ok(so3::nearest_rotation(&r)),
+        Mode::Unchecked => Ok(r),
+    }
+}
+
+/// Broadcast shape of two batch shapes (numpy's rules and wording, naming both arguments).
+fn broadcast(
+    a: &[usize],
+    b: &[usize],
+    full: (&[usize], &[usize]),
+    names: (&str, &str),
+) -> PyResult<Vec<usize>> {
+    let n = a.len().max(b.len());
+    let dim = |s: &[usize], k: usize| {
+        if k + s.len() >= n {
+            s[k + s.len() - n]
+        } else {
+            1
+        }
+    };
+    (0..n)
+        .map(|k| {
+            let (da, db) = (dim(a, k), dim(b, k));
+            if da == db || db == 1 {
+                Ok(da)
+            } else if da == 1 {
+                Ok(db)
+            } else {
+                Err(PyValueError::new_err(format!(
+                    "operands could not be broadcast together with shapes {} {} (`{}`, `{}`)",
+                    shape_str(full.0),
+                    shape_str(full.1),
+                    names.0,
+                    names.1
+                )))
+            }
+        })
+        .collect()
+}
+
+/// `view` broadcast to `batch + tail`, C-contiguous (borrowed when it already is).
+fn expand<'a, T: Clone>(
+    view: &'a ArrayViewD<'_, T>,
+    batch: &[usize],
+    tail: &[usize],
+    name: &str,
+) -> PyResult<CowArray<'a, T, IxDyn>> {
+    let shape = joined(batch, tail);
+    let b = view
+        .broadcast(IxDyn(&shape))
+        .ok_or_else(|| PyValueError::new_err(format!("`{name}` does not broadcast")))?;
+    // `broadcast` of a view returns a view borrowing the same data.
+    Ok(c_order(b))
+}
+
+/// Element pairs of two broadcast operands (`a` with trailing `ta`, `b` with trailing `tb`),
+/// packed for [`drive`], and their batch shape.
+#[allow(clippy::type_complexity)]
+fn pairs<A, B, const I: usize, const J: usize>(
+    a: ArrayViewD<'_, A>,
+    b: ArrayViewD<'_, B>,
+    ta: &[usize],
+    tb: &[usize],
+    names: (&str, &str),
+) -> PyResult<(Vec<usize>, Vec<([A; I], [B; J])>)>
+where
+    A: Copy,
+    B: Copy,
+{
+    let ab = batch_shape(a.shape(), ta, names.0)?;
+    let bb = batch_shape(b.shape(), tb, names.1)?;
+    let shape = broadcast(ab, bb, (a.shape(), b.shape()), names)?;
+    let ac = expand(&a, &shape, ta, names.0)?;
+    let bc = expand(&b, &shape, tb, names.1)?;
+    let xs = chunks::<A, I>(ac.as_slice().unwrap_or(&[]));
+    let ys = chunks::<B, J>(bc.as_slice().unwrap_or(&[]));
+    Ok((shape, xs.iter().copied().zip(ys.iter().copied()).collect()))
+}
+
+/// The branch indices `k` as int64: Python ints, integer and bool arrays, and float arrays
+/// whose values are all integers; anything else is a `ValueError` (non-integer values) or a
+/// `TypeError` (not numbers).
+fn ints<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArrayDyn<i64>>> {
+    let py = obj.py();
+    let np = py.import("numpy")?;
+    if obj.is_instance_of::<PyInt>() || obj.is_instance_of::<PyBool>() {
+        let v: i64 = obj
+            .extract()
+            .map_err(|_| PyValueError::new_err("`k` does not fit in a 64-bit integer"))?;
+        return Ok(np
+            .call_method1("asarray", (v, numpy::dtype::<i64>(py)))?
+            .cast_into::<PyArrayDyn<i64>>()?);
+    }
+    let arr = np
+        .call_method1("asarray", (obj,))?
+        .cast_into::<PyUntypedArray>()?;
+    let dtype = arr.dtype();
+    match dtype.kind() {
+        b'i' | b'u' | b'b' => {
+            let a = arr
+                .call_method1("astype", (numpy::dtype::<i64>(py),))?
+                .cast_into::<PyArrayDyn<i64>>()?;
+            if dtype.kind() == b'u' && dtype.itemsize() >= 8 {
+                let ro = a.readonly();
+                if let Some(i) = ro.as_array().iter().position(|&x| x < 0) {
+                    return Err(PyValueError::new_err(format!(
+                        "{}: does not fit in a 64-bit integer",
+                        where_str("k", i, arr.shape())
+                    )));
+                }
+            }
+            Ok(a)
+        }
+        b'f' => {
+            let f = arr
+                .call_method1("astype", (numpy::dtype::<f64>(py),))?
+                .cast_into::<PyArrayDyn<f64>>()?;
+            let ro = f.readonly();
+            let view = ro.as_array();
+            let shape = view.shape().to_vec();
+            let mut vals = Vec::with_capacity(view.len());
+            for (i, &x) in view.iter().enumerate() {
+                // 2^63 is the first float outside i64.
+                if !(x.is_finite() && x == x.round() && x.abs() < 9.223_372_036_854_776e18) {
+                    return Err(PyValueError::new_err(format!(
+                        "{}: must be an integer, got {x}",
+                        where_str("k", i, &shape)
+                    )));
+                }
+                vals.push(x as i64);
+            }
+            let out = new_array::<i64>(py, &shape);
+            fresh_slice(&out).copy_from_slice(&vals);
+            Ok(out)
+        }
+        _ => Err(PyTypeError::new_err(format!(
+            "`k` must be integers, got dtype {}",
+            dtype.str()?
+        ))),
+    }
+}
+
+/// The k-th exponential coordinates of rotation matrices: ``(θ + 2πk)·u``, where θ ∈ [0, π]
+/// and u are the angle and axis of `log` (MLS Prop. 2.5: θ' = θ ± 2πk).
+///
+/// Every logarithm of R is one of these: k = 0 is `log` (bitwise), k = -1 is the
+/// (2π - θ) solution along -u, and the vector of branch k has length |θ + 2πk|.
+///
+/// * θ = 0 (R = I, the axis is arbitrary): ``2πk·(1, 0, 0)``, the documented axis of
+///   `axis_angle`. (Every 2πk·v with |v| = 1 is a log of I; see `log_near` to choose v.)
+/// * θ = π exactly: u follows `log`'s sign rule and negative k are computed as
+///   ``-(π + 2π(-1 - k))·u``, so ``log_branch(R, -1) == -log(R)`` bitwise.
+///
+/// θ + 2πk is computed without loss although 2π is not representable: a two-term split
+/// 2π = hi + lo, the product k·hi formed exactly (Dekker), θ added by TwoSum. Accuracy:
+/// <= 1.5 ulp per component against a 50-digit oracle for |k| < 2^52 (float32: 2^23).
+///
+/// Parameters
+/// ----------
+/// R : array_like, shape (..., 3, 3)
+/// k : int or array_like of int, shape (...)
+///     Branch indices, broadcast against the batch shape of `R`. Integer and bool arrays
+///     are accepted, and float arrays whose values are all integers; a non-integer value is
+///     a ``ValueError``.
+/// check : {"raise", "project", "none"}, default "raise"
+///     As for `log`.
+///
+/// Returns
+/// -------
+/// ndarray, shape (broadcast batch shape) + (3,)
+///     The dtype of `R` (float32 stays float32). NaN for a non-finite R.
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> R = so3.exp([0.0, 0.0, 0.5])
+/// >>> so3.log_branch(R, [0, 1, -1]).round(12) + 0.0
+/// array([[ 0.        ,  0.        ,  0.5       ],
+///        [ 0.        ,  0.        ,  6.78318531],
+///        [ 0.        ,  0.        , -5.78318531]])
+/// >>> so3.log_branch(np.eye(3), 2)
+/// array([12.56637061,  0.        ,  0.        ])
+#[pyfunction]
+#[pyo3(signature = (R, k, check="raise"))]
+#[allow(non_snake_case)]
+fn log_branch<'py>(
+    py: Python<'py>,
+    R: &Bound<'py, PyAny>,
+    k: &Bound<'py, PyAny>,
+    check: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    fn go<'py, T: Float>(
+        py: Python<'py>,
+        r: &Bound<'py, PyArrayDyn<T>>,
+        k: &Bound<'py, PyArrayDyn<i64>>,
+        mode: Mode,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (r, k) = (r.readonly(), k.readonly());
+        let (shape, packed) =
+            pairs::<T, i64, 9, 1>(r.as_array(), k.as_array(), &[3, 3], &[], ("R", "k"))?;
+        let res = new_array::<T>(py, &joined(&shape, &[3]));
+        drive(
+            py,
+            &packed,
+            chunks_mut::<T, 3>(fresh_slice(&res)),
+            |(m, k): &([T; 9], [i64; 1])| Ok(so3::log_branch(&rotation(m, mode)?, k[0])),
+        )
+        .map_err(|(i, e)| invalid(where_str("R", i, &shape), e))?;
+        Ok(res.into_any())
+    }
+    let mode = mode(check)?;
+    let ks = ints(k)?;
+    dispatch!(R, "R", |a| go(py, &a, &ks, mode))
+}
+
+/// Promotes two float operands like numpy: float32 only when both are float32.
+macro_rules! promote2 {
+    ($a:expr, $an:expr, $b:expr, $bn:expr, |$x:ident, $y:ident| $body:expr) => {
+        match (
+            $crate::arrays::floats($a, $an)?,
+            $crate::arrays::floats($b, $bn)?,
+        ) {
+            (Floats::F32($x), Floats::F32($y)) => $body,
+            (Floats::F64($x), Floats::F64($y)) => $body,
+            (Floats::F64($x), Floats::F32(y)) => {
+                let $y = y.cast_array::<f64>(false)?;
+                $body
+            }
+            (Floats::F32(x), Floats::F64($y)) => {
+                let $x = x.cast_array::<f64>(false)?;
+                $body
+            }
+        }
+    };
+}
+
+/// The exponential coordinates of R nearest (Euclidean) to a reference vector, among all
+/// branches ``(θ + 2πk)·u``, k any integer.
+///
+/// ``|(θ + 2πk)u - ref|² = (θ + 2πk - u·ref)² + |ref|² - (u·ref)²``, so the best k puts
+/// θ + 2πk nearest to u·ref; negative k point along -u, so both signs of a half turn are
+/// considered. The candidates around ``round((u·ref - θ)/2π)`` are compared with the
+/// accurate angles of `log_branch`; a tie goes to the smaller |k| (at an exact half turn with
+/// u·ref = 0 that is `log(R)`). When the best k is 0 the result is `log(R)` bitwise.
+///
+/// At R = I every ``2πm·v`` (|v| = 1) is a log: the nearest is ``2πm·ref/|ref|`` with m
+/// the integer nearest |ref|/2π (ties to the smaller m), and ``ref = 0`` gives ``log(R) = 0``.
+///
+/// This is what a continuous trajectory of exponential coordinates needs: pass the
+/// previous value as `reference` (or use `unwrap` on a whole sequence).
+///
+/// Parameters
+/// ----------
+/// R : array_like, shape (..., 3, 3)
+/// reference : array_like, shape (..., 3)
+///     Broadcast against the batch shape of `R`. NaN or Inf in a reference gives NaN.
+/// check : {"raise", "project", "none"}, default "raise"
+///     As for `log`.
+///
+/// Returns
+/// -------
+/// ndarray, shape (broadcast batch shape) + (3,)
+///     float32 when both inputs are float32, else float64.
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> R = so3.exp([0.0, 0.0, 3.0])
+/// >>> so3.log_near(R, [0.0, 0.0, 7.0]).round(12) + 0.0  # 3 + 2π, not 3
+/// array([0.        , 0.        , 9.28318531])
+/// >>> so3.log_near(np.diag([1.0, -1.0, -1.0]), [-3.0, 0.0, 0.0]) + 0.0  # the other sign
+/// array([-3.14159265,  0.        ,  0.        ])
+/// >>> so3.log_near(np.eye(3), [0.0, 5.0, 0.0])  # the sphere of radius 2π
+/// array([0.        , 6.28318531, 0.        ])
+#[pyfunction]
+#[pyo3(signature = (R, reference, check="raise"))]
+#[allow(non_snake_case)]
+fn log_near<'py>(
+    py: Python<'py>,
+    R: &Bound<'py, PyAny>,
+    reference: &Bound<'py, PyAny>,
+    check: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    fn go<'py, T: Float>(
+        py: Python<'py>,
+        r: &Bound<'py, PyArrayDyn<T>>,
+        w: &Bound<'py, PyArrayDyn<T>>,
+        mode: Mode,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (r, w) = (r.readonly(), w.readonly());
+        let (shape, packed) = pairs::<T, T, 9, 3>(
+            r.as_array(),
+            w.as_array(),
+            &[3, 3],
+            &[3],
+            ("R", "reference"),
+        )?;
+        let res = new_array::<T>(py, &joined(&shape, &[3]));
+        drive(
+            py,
+            &packed,
+            chunks_mut::<T, 3>(fresh_slice(&res)),
+            |(m, w): &([T; 9], [T; 3])| Ok(so3::log_near(&rotation(m, mode)?, w)),
+        )
+        .map_err(|(i, e)| invalid(where_str("R", i, &shape), e))?;
+        Ok(res.into_any())
+    }
+    let mode = mode(check)?;
+    promote2!(R, "R", reference, "reference", |a, b| go(py, &a, &b, mode))
+}
+
+/// numpy's `AxisError` (a `ValueError` and an `IndexError`), or a `ValueError`.
+fn axis_error(py: Python<'_>, axis: isize, ndim: usize) -> PyErr {
+    let made = py
+        .import("numpy")
+        .and_then(|np| np.getattr("exceptions"))
+        .and_then(|ex| ex.getattr("AxisError"))
+        .and_then(|cls| cls.call1((axis, ndim)));
+    match made {
+        Ok(e) => PyErr::from_value(e),
+        Err(_) => PyValueError::new_err(format!(
+            "axis {axis} is out of bounds for array of dimension {ndim}"
+        )),
+    }
+}
+
+/// Unwraps lanes of `n` vectors each in place (in parallel for long batches).
+fn unwrap_lanes<T: Float>(py: Python<'_>, v: &mut [[T; 3]], n: usize) {
+    let run = |v: &mut [[T; 3]]| {
+        // `v` is a whole number of lanes, so this cannot fail.
+        let _ = so3::batch::unwrap(v, n);
+    };
+    if n == 0 || v.is_empty() {
+    } else if v.len() < DETACH_MIN {
+        run(v);
+    } else if v.len() < PARALLEL_MIN {
+        py.detach(|| run(v));
+    } else {
+        let per = n * CHUNK.div_ceil(n);
+        py.detach(|| v.par_chunks_mut(per).for_each(run));
+    }
+}
+
+/// Unwraps sequences of rotation vectors, like ``numpy.unwrap`` for angles: each vector is
+/// replaced by its equivalent (the same rotation, ``(|w| + 2πk)·w/|w|``) nearest the previous,
+/// already unwrapped one, so the sequence is continuous wherever the rotations are.
+///
+/// The first vector of each sequence is kept. A vector that already is the nearest is kept
+/// bitwise, so an already-continuous sequence comes back unchanged. A true continuous
+/// trajectory that moves less than π per step is recovered (up to rounding and the
+/// conditioning of the log near |w| = 2π, 4π, ...) from its principal logs. A zero vector
+/// (the identity) becomes the point ``2πm·prev/|prev|`` nearest the previous one. NaN or Inf
+/// in a vector gives NaN there; it is skipped as a reference (the next vector is unwrapped
+/// against the last finite one). The loop over a sequence runs in Rust; sequences run in
+/// parallel.
+///
+/// Parameters
+/// ----------
+/// w : array_like, shape (..., N, ...,  3)
+///     Rotation vectors; the last axis holds the components.
+/// axis : int, default -2
+///     The sequence axis, any axis of `w` but the last; the default suits (..., N, 3).
+///
+/// Returns
+/// -------
+/// ndarray, same shape and dtype as `w`
+///
+/// Raises
+/// ------
+/// numpy.exceptions.AxisError
+///     (a ValueError) when `axis` is out of range.
+/// ValueError
+///     When the last axis is not of length 3, or `axis` names it.
+///
+/// Examples
+/// --------
+/// A spin about z through three turns, a quarter turn per sample. The principal logs wrap
+/// into [-π, π]; the unwrapped ones follow the spin:
+///
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> w = np.outer(np.arange(13) * np.pi / 2, [0.0, 0.0, 1.0])
+/// >>> raw = so3.log(so3.exp(w))
+/// >>> (raw[:, 2] / np.pi).round(6) + 0.0
+/// array([ 0. ,  0.5,  1. , -0.5,  0. ,  0.5,  1. , -0.5,  0. ,  0.5,  1. ,
+///        -0.5,  0. ])
+/// >>> (so3.unwrap(raw)[:, 2] / np.pi).round(6) + 0.0
+/// array([0. , 0.5, 1. , 1.5, 2. , 2.5, 3. , 3.5, 4. , 4.5, 5. , 5.5, 6. ])
+#[pyfunction]
+#[pyo3(signature = (w, axis=-2))]
+fn unwrap<'py>(py: Python<'py>, w: &Bound<'py, PyAny>, axis: isize) -> PyResult<Bound<'py, PyAny>> {
+    fn go<'py, T: Float>(
+        py: Python<'py>,
+        a: &Bound<'py, PyArrayDyn<T>>,
+        axis: isize,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let ro = a.readonly();
+        let view = ro.as_array();
+        let shape = view.shape().to_vec();
+        batch_shape(&shape, &[3], "w")?;
+        let ndim = shape.len();
+        let ax = if axis < 0 { axis + ndim as isize } else { axis };
+        if ax < 0 || ax >= ndim as isize {
+            return Err(axis_error(py, axis, ndim));
+        }
+        let ax = ax as usize;
+        if ax == ndim - 1 {
+            return Err(PyValueError::new_err(format!(
+                "`axis` must name a sequence axis of `w`, not its last axis (the 3 \
+                 components); got {axis} for shape {}",
+                shape_str(&shape)
+            )));
+        }
+        let n = shape[ax];
+        let res = new_array::<T>(py, &shape);
+        if ax == ndim - 2 {
+            let c = c_order(view);
+            let dst = fresh_slice(&res);
+            dst.copy_from_slice(c.as_slice().unwrap_or(&[]));
+            unwrap_lanes(py, chunks_mut::<T, 3>(dst), n);
+            return Ok(res.into_any());
+        }
+        // Move the sequence axis next to the components, unwrap, move it back.
+        let mut order: Vec<usize> = (0..ndim - 1).filter(|&d| d != ax).collect();
+        order.push(ax);
+        order.push(ndim - 1);
+        let perm = view.permuted_axes(IxDyn(&order));
+        let pshape = perm.shape().to_vec();
+        let mut buf: Vec<T> = perm.as_standard_layout().iter().copied().collect();
+        drop(ro);
+        unwrap_lanes(py, chunks_mut::<T, 3>(&mut buf), n);
+        let mut inverse = vec![0usize; ndim];
+        for (i, &d) in order.iter().enumerate() {
+            inverse[d] = i;
+        }
+        let back = ArrayViewD::from_shape(IxDyn(&pshape), &buf)
+            .map_err(|e| PyValueError::new_err(e.to_string()))?
+            .permuted_axes(IxDyn(&inverse));
+        for (d, s) in fresh_slice(&res).iter_mut().zip(back.iter()) {
+            *d = *s;
+        }
+        Ok(res.into_any())
+    }
+    dispatch!(w, "w", |a| go(py, &a, axis))
+}
+
+/// Whether two rotation vectors describe the same rotation: the geodesic angle between
+/// ``exp(w1)`` and ``exp(w2)`` is at most `tol`.
+///
+/// The angle is that of ``exp(w1)^T exp(w2)``, computed stably from the half-angle
+/// quaternions q1, q2 as ``2·atan2(|vec(q1* q2)|, |scalar(q1* q2)|)`` (no acos, accurate to a
+/// few eps even for nearly equal rotations; the sign of q does not matter). So
+/// ``(θ + 2πk)·u``, ``-(2π - θ)·u``, ``0`` and ``2πk·v`` are all recognised.
+///
+/// Parameters
+/// ----------
+/// w1, w2 : array_like, shape (..., 3)
+///     Rotation vectors, broadcast against each other.
+/// tol : float, optional
+///     Tolerance on the angle in radians. Default ``256·eps·max(1, |w1|, |w2|)`` per pair
+///     (eps of the computing dtype: 5.7e-14 rad for float64, 3.1e-5 rad for float32 at
+///     |w| <= 1): exp rounds θ = |w| by about eps·|w|, and the product adds a few eps.
+///
+/// Returns
+/// -------
+/// ndarray of bool, shape (broadcast batch shape)
+///     A numpy bool for a single pair. False where either vector has a NaN or Inf.
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> so3.equivalent([0.5, 0.0, 0.0], [[0.5 - 2 * np.pi, 0.0, 0.0], [-0.5, 0.0, 0.0]])
+/// array([ True, False])
+/// >>> so3.equivalent([np.pi, 0.0, 0.0], [-np.pi, 0.0, 0.0])
+/// np.True_
+#[pyfunction]
+#[pyo3(signature = (w1, w2, tol=None))]
+fn equivalent<'py>(
+    py: Python<'py>,
+    w1: &Bound<'py, PyAny>,
+    w2: &Bound<'py, PyAny>,
+    tol: Option<f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    fn go<'py, T: Float>(
+        py: Python<'py>,
+        a: &Bound<'py, PyArrayDyn<T>>,
+        b: &Bound<'py, PyArrayDyn<T>>,
+        tol: Option<f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let tol = tol.map(T::from_f64);
+        let (a, b) = (a.readonly(), b.readonly());
+        let (shape, packed) =
+            pairs::<T, T, 3, 3>(a.as_array(), b.as_array(), &[3], &[3], ("w1", "w2"))?;
+        let res = new_array::<bool>(py, &shape);
+        drive(
+            py,
+            &packed,
+            chunks_mut::<bool, 1>(fresh_slice(&res)),
+            |(x, y): &([T; 3], [T; 3])| Ok::<_, Infallible>([so3::equivalent(x, y, tol)]),
+        )
+        .map_err(|(_, e): (usize, Infallible)| -> PyErr { match e {} })?;
+        scalar_if_0d(res)
+    }
+    promote2!(w1, "w1", w2, "w2", |a, b| go(py, &a, &b, tol))
+}
 
 /// Adds this file's functions to the `so3` submodule.
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(log_branch, m)?)?;
+    m.add_function(wrap_pyfunction!(log_near, m)?)?;
+    m.add_function(wrap_pyfunction!(unwrap, m)?)?;
+    m.add_function(wrap_pyfunction!(equivalent, m)?)?;
     Ok(())
 }
