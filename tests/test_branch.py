@@ -85,8 +85,20 @@ def test_log_branch_against_oracle(name: str, dt: type) -> None:
             out = so3.log_branch(R, k)
             assert out.dtype == dt
             worst = max(worst, min(ob.rel_err_eps(out, w, eps(dt)) for w in ob.branch(R, k)))
-    # Measured: <= 1.12 eps (float64), <= 1.1 eps32 (float32), relative to |w|.
+    # Measured: <= 1.49 eps (float64), <= 1.1 eps32 (float32), relative to |w|.
     assert worst <= 2.0, worst
+
+
+@pytest.mark.parametrize("dt", DTYPES)
+def test_log_branch_switch_to_plain_product_walked(dt: type) -> None:
+    """θ + 2πk switches from the Dekker product to fl(k hi + k lo) at |k| = 1/eps."""
+    m = 2**52 if dt == np.float64 else 2**23
+    rng = np.random.default_rng(14)
+    for R in [*regime("moderate", dt, rng, 3), *regime("exact_pi", dt, rng)[:2]]:
+        for k in [m - 2, m - 1, m, m + 1, m + 2, -m + 1, -m, -m - 1]:
+            out = so3.log_branch(R, k)
+            err = min(ob.rel_err_eps(out, w, eps(dt)) for w in ob.branch(R, k))
+            assert err <= 2.0, (k, err)
 
 
 @pytest.mark.parametrize("dt", DTYPES)
@@ -179,7 +191,7 @@ def test_log_near_against_oracle(name: str, dt: type) -> None:
                 continue  # a near tie: either answer is right
             out = so3.log_near(R, ref)
             worst = max(worst, ob.rel_err_eps(out, want, eps(dt)))
-    # Measured: <= 1.2 eps relative (both dtypes).
+    # Measured: <= 1.45 eps (float64), <= 0.86 eps32 (float32), relative to |w|.
     assert worst <= 2.0, worst
 
 
@@ -532,3 +544,18 @@ def test_huge_references_stay_finite() -> None:
         out = so3.log_near(R.astype(dt), np.array([0.0, 0.0, ref], dtype=dt))
         assert np.isfinite(out).all()
         assert abs(float(out[2]) - ref) <= PI + ref * 2 * eps(dt)
+
+
+def test_threads_bitwise_equal_to_serial() -> None:
+    from concurrent.futures import ThreadPoolExecutor
+
+    rng = np.random.default_rng(61)
+    raw = so3.log(so3.exp(np.stack([trajectory(rng, 100) for _ in range(100)])))
+    Rs = so3.exp(raw.reshape(-1, 3))
+    refs = raw.reshape(-1, 3) * 3
+    want_u, want_n = so3.unwrap(raw), so3.log_near(Rs, refs)
+    with ThreadPoolExecutor(4) as pool:
+        us = list(pool.map(lambda _: so3.unwrap(raw), range(8)))
+        ns = list(pool.map(lambda _: so3.log_near(Rs, refs), range(8)))
+    assert all(np.array_equal(u, want_u) for u in us)
+    assert all(np.array_equal(n, want_n) for n in ns)

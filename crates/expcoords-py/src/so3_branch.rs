@@ -204,7 +204,9 @@ fn ints<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArrayDyn<i64>>> {
 ///
 /// θ + 2πk is computed without loss although 2π is not representable: a two-term split
 /// 2π = hi + lo, the product k·hi formed exactly (Dekker), θ added by TwoSum. Accuracy:
-/// <= 1.5 ulp per component against a 50-digit oracle for |k| < 2^52 (float32: 2^23).
+/// <= 1.5 eps relative to |w| against a 50-digit oracle, in every regime (tiny, near π, exactly
+/// π, the identity), float32 and float64, for |k| up to 2^53 (float32: 2^24; k is converted
+/// to the dtype first).
 ///
 /// Parameters
 /// ----------

@@ -249,7 +249,9 @@ impl<T: Real> Family<T> {
 ///   −(π + 2π(−1 − k))·u, so `log_branch(r, -1) == −log(r)` bitwise.
 ///
 /// θ + 2πk uses a two-term split of 2π, a Dekker product and TwoSum (no precision is lost
-/// to the non-representable 2π): ≤ 1.5 ulp per component for |k| < 2^52 (2^23 for f32).
+/// to the non-representable 2π): ≤ 1.5 eps relative to |w| against a 50-digit oracle, for
+/// |k| up to 2^52 (f64) and 2^23 (f32) and beyond (k is converted to `T` first, exactly below
+/// 2^53 and 2^24).
 /// Non-finite input gives NaN; the input is not validated (see [`super::log_checked`]).
 ///
 /// ```
