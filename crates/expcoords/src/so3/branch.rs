@@ -17,7 +17,7 @@
 
 use super::log::unit_parts;
 use super::norm::norm3;
-use super::{log, Mat3, Vec3};
+use super::{Mat3, Vec3, log};
 use crate::Real;
 
 /// True when `T` is `f64` (the two types differ in epsilon).
@@ -485,9 +485,11 @@ mod tests {
         assert_eq!(log_branch(&h, 0), [PI, 0.0, 0.0]);
         assert_eq!(log_branch(&h, -1), [-PI, -0.0, -0.0]);
         assert_eq!(log_branch(&h, -2), [-(branch_angle(PI, 1.0)), -0.0, -0.0]);
-        assert!(log_branch(&[[f64::NAN; 3]; 3], 1)
-            .iter()
-            .all(|x| x.is_nan()));
+        assert!(
+            log_branch(&[[f64::NAN; 3]; 3], 1)
+                .iter()
+                .all(|x| x.is_nan())
+        );
     }
 
     #[test]
@@ -529,12 +531,16 @@ mod tests {
         assert_eq!(log_near(&h, &[0.0, -1.0, 0.0]), [-0.0, -PI, -0.0]);
         assert_eq!(log_near(&h, &[0.0, 1.0, 0.0]), [0.0, PI, 0.0]);
         assert_eq!(log_near(&h, &[5.0, 0.0, 0.0]), [0.0, PI, 0.0]);
-        assert!(log_near(&h, &[f64::NAN, 0.0, 0.0])
-            .iter()
-            .all(|x| x.is_nan()));
-        assert!(log_near(&h, &[f64::INFINITY, 0.0, 0.0])
-            .iter()
-            .all(|x| x.is_nan()));
+        assert!(
+            log_near(&h, &[f64::NAN, 0.0, 0.0])
+                .iter()
+                .all(|x| x.is_nan())
+        );
+        assert!(
+            log_near(&h, &[f64::INFINITY, 0.0, 0.0])
+                .iter()
+                .all(|x| x.is_nan())
+        );
         let big = log_near(&r, &[0.0, 0.0, 1e300]);
         assert!(big[2].is_finite() && (big[2] - 1e300).abs() < 1e285);
     }
