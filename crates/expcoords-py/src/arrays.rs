@@ -137,6 +137,20 @@ pub fn c_order<'a, T: Clone>(view: ArrayViewD<'a, T>) -> CowArray<'a, T, IxDyn> 
     }
 }
 
+/// `[[T; 9]]` as `[Mat3<T>]` (the same memory layout).
+pub fn as_mats_mut<T>(m: &mut [[T; 9]]) -> &mut [Mat3<T>] {
+    m.as_flattened_mut()
+        .as_chunks_mut::<3>()
+        .0
+        .as_chunks_mut::<3>()
+        .0
+}
+
+/// `[[T; 9]]` as `[Mat3<T>]`.
+pub fn as_mats<T>(m: &[[T; 9]]) -> &[Mat3<T>] {
+    m.as_flattened().as_chunks::<3>().0.as_chunks::<3>().0
+}
+
 /// Reinterpret a flat slice as fixed-width elements (length checked by the callers' shapes).
 pub fn chunks<T, const W: usize>(flat: &[T]) -> &[[T; W]] {
     flat.as_chunks::<W>().0
@@ -146,8 +160,43 @@ pub fn chunks_mut<T, const W: usize>(flat: &mut [T]) -> &mut [[T; W]] {
     flat.as_chunks_mut::<W>().0
 }
 
-/// Runs `f` over every element, in parallel for long batches, the GIL released when it pays.
-/// Returns the first (lowest-index) failure. Results are the same whichever path runs.
+/// Runs the slice kernel `f` over `inp`/`out` (flat slices, `iw`/`ow` values an element): in
+/// parallel chunks for long batches, the GIL released when it pays. `f` gets matching element
+/// ranges and reports the first failure's index within its range; the lowest index wins.
+/// Results are the same whichever path runs (the kernels are elementwise).
+pub fn drive_slices<A, B, E, F>(
+    py: Python<'_>,
+    inp: &[A],
+    iw: usize,
+    out: &mut [B],
+    ow: usize,
+    f: F,
+) -> Result<(), (usize, E)>
+where
+    A: Sync,
+    B: Send,
+    E: Send,
+    F: Fn(&[A], &mut [B]) -> Result<(), (usize, E)> + Sync,
+{
+    let n = inp.len().checked_div(iw).unwrap_or(0);
+    if n < DETACH_MIN {
+        f(inp, out)
+    } else if n < PARALLEL_MIN {
+        py.detach(|| f(inp, out))
+    } else {
+        py.detach(|| {
+            inp.par_chunks(CHUNK * iw)
+                .zip(out.par_chunks_mut(CHUNK * ow))
+                .enumerate()
+                .map(|(c, (i, o))| f(i, o).map_err(|(k, e)| (c * CHUNK + k, e)))
+                .filter_map(Result::err)
+                .min_by_key(|(k, _)| *k)
+                .map_or(Ok(()), Err)
+        })
+    }
+}
+
+/// Runs the element function `f` over every element (see [`drive_slices`]).
 pub fn drive<A, B, E, F>(py: Python<'_>, inp: &[A], out: &mut [B], f: F) -> Result<(), (usize, E)>
 where
     A: Sync,
@@ -155,28 +204,12 @@ where
     E: Send,
     F: Fn(&A) -> Result<B, E> + Sync,
 {
-    let n = inp.len().min(out.len());
-    let serial = |inp: &[A], out: &mut [B], base: usize| -> Result<(), (usize, E)> {
+    drive_slices(py, inp, 1, out, 1, |inp: &[A], out: &mut [B]| {
         for (k, (o, i)) in out.iter_mut().zip(inp).enumerate() {
-            *o = f(i).map_err(|e| (base + k, e))?;
+            *o = f(i).map_err(|e| (k, e))?;
         }
         Ok(())
-    };
-    if n < DETACH_MIN {
-        serial(inp, out, 0)
-    } else if n < PARALLEL_MIN {
-        py.detach(|| serial(inp, out, 0))
-    } else {
-        py.detach(|| {
-            inp.par_chunks(CHUNK)
-                .zip(out.par_chunks_mut(CHUNK))
-                .enumerate()
-                .map(|(c, (i, o))| serial(i, o, c * CHUNK))
-                .filter_map(Result::err)
-                .min_by_key(|(k, _)| *k)
-                .map_or(Ok(()), Err)
-        })
-    }
+    })
 }
 
 /// A fresh uninitialised C-order array of `shape` (every element is written before it is read).
@@ -254,11 +287,64 @@ pub fn joined(batch: &[usize], tail: &[usize]) -> Vec<usize> {
     s
 }
 
-/// Applies a per-element function from `x` (trailing shape `in_tail`, `I` values an element)
-/// to a new array (or `out=`) of trailing shape `out_tail` (`O` values an element).
+/// Applies a slice kernel from `x` (trailing shape `in_tail`, `I` values an element) to a new
+/// array (or `out=`) of trailing shape `out_tail` (`O` values an element).
 ///
 /// `out=` may be any writeable array of the right dtype and shape, including one that overlaps
 /// `x`: then the results go to a temporary first, which gives exact in-place semantics.
+#[allow(clippy::too_many_arguments)]
+pub fn map_unary_slices<'py, T, U, E, F, const I: usize, const O: usize>(
+    py: Python<'py>,
+    x: &Bound<'py, PyArrayDyn<T>>,
+    name: &str,
+    in_tail: &[usize],
+    out_tail: &[usize],
+    out: Option<&Bound<'py, PyAny>>,
+    f: F,
+    err: impl Fn(String, E) -> PyErr,
+) -> PyResult<Bound<'py, PyArrayDyn<U>>>
+where
+    T: Element + Copy + Sync,
+    U: Element + Copy + Default + Send,
+    E: Send,
+    F: Fn(&[[T; I]], &mut [[U; O]]) -> Result<(), (usize, E)> + Sync,
+{
+    let ro = x.readonly();
+    let batch = batch_shape(ro.shape(), in_tail, name)?.to_vec();
+    let oshape = joined(&batch, out_tail);
+    let view = c_order(ro.as_array());
+    let inp = view.as_slice().unwrap_or(&[]);
+    let fail = |(i, e): (usize, E)| err(where_str(name, i, &batch), e);
+    let run = |o: &mut [U]| {
+        drive_slices(py, inp, I, o, O, |i: &[T], o: &mut [U]| {
+            f(chunks::<T, I>(i), chunks_mut::<U, O>(o))
+        })
+        .map_err(fail)
+    };
+    let Some(out) = out else {
+        let res = new_array::<U>(py, &oshape);
+        run(fresh_slice(&res))?;
+        return Ok(res);
+    };
+    let arr = out_array::<U>(out, &oshape)?;
+    if arr.is_c_contiguous()
+        && let Ok(mut rw) = arr.try_readwrite()
+        && let Ok(s) = rw.as_slice_mut()
+    {
+        run(s)?;
+        drop(rw);
+        return Ok(arr);
+    }
+    // Non-contiguous or overlapping the input: compute first, then write.
+    let mut tmp = vec![U::default(); inp.len() / I.max(1) * O];
+    run(&mut tmp)?;
+    drop(view);
+    drop(ro);
+    copy_into(&arr, &tmp)?;
+    Ok(arr)
+}
+
+/// [`map_unary_slices`] with a per-element function.
 #[allow(clippy::too_many_arguments)]
 pub fn map_unary<'py, T, U, E, F, const I: usize, const O: usize>(
     py: Python<'py>,
@@ -276,33 +362,13 @@ where
     E: Send,
     F: Fn(&[T; I]) -> Result<[U; O], E> + Sync,
 {
-    let ro = x.readonly();
-    let batch = batch_shape(ro.shape(), in_tail, name)?.to_vec();
-    let oshape = joined(&batch, out_tail);
-    let view = c_order(ro.as_array());
-    let inp = chunks::<T, I>(view.as_slice().unwrap_or(&[]));
-    let fail = |(i, e): (usize, E)| err(where_str(name, i, &batch), e);
-    let Some(out) = out else {
-        let res = new_array::<U>(py, &oshape);
-        drive(py, inp, chunks_mut::<U, O>(fresh_slice(&res)), &f).map_err(fail)?;
-        return Ok(res);
+    let kernel = |inp: &[[T; I]], out: &mut [[U; O]]| {
+        for (k, (o, i)) in out.iter_mut().zip(inp).enumerate() {
+            *o = f(i).map_err(|e| (k, e))?;
+        }
+        Ok(())
     };
-    let arr = out_array::<U>(out, &oshape)?;
-    if arr.is_c_contiguous()
-        && let Ok(mut rw) = arr.try_readwrite()
-        && let Ok(s) = rw.as_slice_mut()
-    {
-        drive(py, inp, chunks_mut::<U, O>(s), &f).map_err(fail)?;
-        drop(rw);
-        return Ok(arr);
-    }
-    // Non-contiguous or overlapping the input: compute first, then write.
-    let mut tmp = vec![[U::default(); O]; inp.len()];
-    drive(py, inp, &mut tmp, &f).map_err(fail)?;
-    drop(view);
-    drop(ro);
-    copy_into(&arr, tmp.as_flattened())?;
-    Ok(arr)
+    map_unary_slices(py, x, name, in_tail, out_tail, out, kernel, err)
 }
 
 /// The scalar types both dtypes dispatch to.

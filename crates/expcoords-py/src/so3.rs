@@ -3,16 +3,16 @@
 //! Each function: dtype dispatch, shape checks and the batch loop; the element functions are
 //! `expcoords::so3`'s.
 
-use expcoords::Real;
-use expcoords::so3::{self, Invalid};
+use expcoords::so3;
 use numpy::ndarray::IxDyn;
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::arrays::{
-    self, Float, Floats, batch_shape, chunks, chunks_mut, drive, flat, floats, fresh_slice,
-    invalid, joined, map_unary, mat, never, new_array, scalar_if_0d, shape_str, where_str,
+    self, Float, Floats, as_mats, as_mats_mut, batch_shape, chunks, chunks_mut, drive, flat,
+    floats, fresh_slice, invalid, joined, map_unary, map_unary_slices, mat, never, new_array,
+    scalar_if_0d, shape_str, where_str,
 };
 
 /// Skew-symmetric matrix of `w`: ``hat(w) @ b == cross(w, b)`` (MLS eq. 2.4).
@@ -158,17 +158,11 @@ fn exp<'py>(
         a: &Bound<'py, PyArrayDyn<T>>,
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        map_unary(
-            py,
-            a,
-            "w",
-            &[3],
-            &[3, 3],
-            out,
-            |w: &[T; 3]| Ok(flat(so3::exp(w))),
-            never,
-        )
-        .map(Bound::into_any)
+        let kernel = |w: &[[T; 3]], r: &mut [[T; 9]]| {
+            let _ = so3::batch::exp(w, as_mats_mut(r));
+            Ok(())
+        };
+        map_unary_slices(py, a, "w", &[3], &[3, 3], out, kernel, never).map(Bound::into_any)
     }
     dispatch!(w, "w", |a| go(py, &a, out))
 }
@@ -188,16 +182,6 @@ fn mode(check: &str) -> PyResult<Mode> {
         _ => Err(PyValueError::new_err(format!(
             "`check` must be 'raise', 'project' or 'none', got {check:?}"
         ))),
-    }
-}
-
-/// log under a check mode, as an element function.
-fn checked_log<T: Real>(m: &[T; 9], mode: Mode) -> Result<[T; 3], Invalid<T>> {
-    let r = mat(m);
-    match mode {
-        Mode::Raise => so3::log_checked(&r, T::ROTATION_TOL),
-        Mode::Project => Ok(so3::log(&so3::nearest_rotation(&r))),
-        Mode::Unchecked => Ok(so3::log(&r)),
     }
 }
 
@@ -252,17 +236,18 @@ fn log<'py>(
         mode: Mode,
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        map_unary(
-            py,
-            a,
-            "R",
-            &[3, 3],
-            &[3],
-            out,
-            |m: &[T; 9]| checked_log(m, mode),
-            invalid,
-        )
-        .map(Bound::into_any)
+        let check = match mode {
+            Mode::Raise => so3::Check::Raise {
+                tol: T::ROTATION_TOL,
+            },
+            Mode::Project => so3::Check::Project,
+            Mode::Unchecked => so3::Check::Unchecked,
+        };
+        let kernel = |m: &[[T; 9]], w: &mut [[T; 3]]| match so3::batch::log(as_mats(m), w, check) {
+            Err(so3::Error::Invalid { index, reason }) => Err((index, reason)),
+            _ => Ok(()),
+        };
+        map_unary_slices(py, a, "R", &[3, 3], &[3], out, kernel, invalid).map(Bound::into_any)
     }
     let mode = mode(check)?;
     dispatch!(R, "R", |a| go(py, &a, mode, out))

@@ -77,6 +77,39 @@ pub trait Real:
     /// Default relative tolerance on max|S + Sᵀ|/2 ≤ tol·max|S| for skew checks:
     /// 1e-8 (f64), 1e-4 (f32).
     const SKEW_TOL: Self;
+    /// An exact power of two, 2^600 (f64) or 2^100 (f32): components below [`Real::SMALL`] are
+    /// scaled up by it before squaring (enough that even the smallest subnormal squares to a
+    /// normal number).
+    const TINY_UP: Self;
+    /// The inverse of [`Real::TINY_UP`].
+    const TINY_DOWN: Self;
+    #[doc(hidden)]
+    /// sin x = x + x³·S(x²) on |x| ≤ π/4 (coefficients of `poly.rs`, highest degree first).
+    const SIN: &'static [Self];
+    #[doc(hidden)]
+    /// cos x = 1 − x²/2 + x⁴·C(x²) on |x| ≤ π/4.
+    const COS: &'static [Self];
+    #[doc(hidden)]
+    /// atan x = x + x³·A(x²) on |x| ≤ tan(π/8).
+    const ATAN: &'static [Self];
+    #[doc(hidden)]
+    /// π/2 = P1 + P2 + P3 (Cody–Waite).
+    const PIO2: [Self; 3];
+    #[doc(hidden)]
+    /// π/4 as hi + lo.
+    const PIO4: [Self; 2];
+    #[doc(hidden)]
+    /// π/2 as hi + lo.
+    const PIO2_HILO: [Self; 2];
+    #[doc(hidden)]
+    /// tan(π/8).
+    const TAN_PI_8: Self;
+    #[doc(hidden)]
+    /// 2/π.
+    const FRAC_2_PI: Self;
+    /// The polynomial sin/cos is used for half-angles up to this (2^19 f64, 2^11 f32), where the
+    /// Cody–Waite reduction is exact; beyond, libm.
+    const SINCOS_MAX: Self;
     /// Maximum sweeps of the one-sided Jacobi SVD (convergence is quadratic; 3x3 needs ≤ 6).
     const JACOBI_SWEEPS: usize;
 
@@ -88,6 +121,8 @@ pub trait Real:
     fn abs(self) -> Self;
     /// Square root.
     fn sqrt(self) -> Self;
+    /// Round toward −∞.
+    fn floor(self) -> Self;
     /// (sin x, cos x).
     fn sin_cos(self) -> (Self, Self);
     /// atan2(self, x).
@@ -104,7 +139,7 @@ pub trait Real:
 
 macro_rules! impl_real {
     ($t:ident, $big:expr, $small:expr, $down:expr, $up:expr, $exp_s:expr, $log_s:expr,
-     $rtol:expr, $stol:expr, $sweeps:expr) => {
+     $rtol:expr, $stol:expr, $sweeps:expr, $tup:expr, $tdown:expr, $c:ident) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -123,6 +158,17 @@ macro_rules! impl_real {
             const ROTATION_TOL: Self = $rtol;
             const SKEW_TOL: Self = $stol;
             const JACOBI_SWEEPS: usize = $sweeps;
+            const SIN: &'static [Self] = crate::poly::$c::SIN;
+            const COS: &'static [Self] = crate::poly::$c::COS;
+            const ATAN: &'static [Self] = crate::poly::$c::ATAN;
+            const PIO2: [Self; 3] = crate::poly::$c::PIO2;
+            const PIO4: [Self; 2] = crate::poly::$c::PIO4;
+            const PIO2_HILO: [Self; 2] = crate::poly::$c::PIO2_HILO;
+            const TAN_PI_8: Self = crate::poly::$c::TAN_PI_8;
+            const FRAC_2_PI: Self = crate::poly::$c::FRAC_2_PI;
+            const SINCOS_MAX: Self = crate::poly::$c::SINCOS_MAX;
+            const TINY_UP: Self = $tup;
+            const TINY_DOWN: Self = $tdown;
             #[inline(always)]
             fn from_f64(x: f64) -> Self {
                 x as $t
@@ -138,6 +184,10 @@ macro_rules! impl_real {
             #[inline(always)]
             fn sqrt(self) -> Self {
                 $t::sqrt(self)
+            }
+            #[inline(always)]
+            fn floor(self) -> Self {
+                $t::floor(self)
             }
             #[inline(always)]
             fn sin_cos(self) -> (Self, Self) {
@@ -177,7 +227,10 @@ impl_real!(
     1e-4,
     1e-5,
     1e-8,
-    16
+    16,
+    4.149515568880993e180,  // 2^600
+    2.409919865102884e-181, // 2^-600
+    f64c
 );
 impl_real!(
     f32,
@@ -189,7 +242,10 @@ impl_real!(
     1e-2,
     1e-4,
     1e-4,
-    16
+    16,
+    1.2676506e30, // 2^100
+    7.888609e-31, // 2^-100
+    f32c
 );
 
 #[cfg(test)]
@@ -208,5 +264,9 @@ mod tests {
         assert_eq!(<f32 as Real>::SCALE_UP, 2f32.powi(70));
         assert_eq!(<f64 as Real>::SCALE_DOWN * <f64 as Real>::SCALE_UP, 1.0);
         assert_eq!(<f32 as Real>::SCALE_DOWN * <f32 as Real>::SCALE_UP, 1.0);
+        assert_eq!(<f64 as Real>::TINY_UP, 2f64.powi(600));
+        assert_eq!(<f64 as Real>::TINY_DOWN, 2f64.powi(-600));
+        assert_eq!(<f32 as Real>::TINY_UP, 2f32.powi(100));
+        assert_eq!(<f32 as Real>::TINY_DOWN, 2f32.powi(-100));
     }
 }

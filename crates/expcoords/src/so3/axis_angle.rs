@@ -1,7 +1,7 @@
 //! Euler's rotation theorem (MLS Thm. 2.6): every rotation turns about a fixed axis.
 
 use super::log::unit_parts;
-use super::norm::{norm3, unit3};
+use super::norm::unit3;
 use super::{Invalid, Mat3, Vec3, exp, quat};
 use crate::Real;
 
@@ -41,13 +41,13 @@ pub fn axis_angle<T: Real>(r: &Mat3<T>) -> (Vec3<T>, T) {
 /// assert_eq!(from_axis_angle(&[0.0f64; 3], 1.0), Err(Invalid::ZeroAxis));
 /// ```
 pub fn from_axis_angle<T: Real>(axis: &Vec3<T>, angle: T) -> Result<Mat3<T>, Invalid<T>> {
-    let n = norm3(axis);
-    if !(n.is_finite() && angle.is_finite()) {
+    if !(axis.iter().all(|x| x.is_finite()) && angle.is_finite()) {
         return Ok([[T::NAN; 3]; 3]);
     }
-    if n == T::ZERO {
+    if axis.iter().all(|&x| x == T::ZERO) {
         return Err(Invalid::ZeroAxis);
     }
+    // Scale-invariant normalisation: exact for subnormal axes and for axes whose norm overflows.
     let u = unit3(axis);
     if angle.abs() < T::EXP_SERIES_MAX {
         return Ok(exp(&[u[0] * angle, u[1] * angle, u[2] * angle]));

@@ -62,17 +62,23 @@ pub fn vee<T: Real>(s: &[Mat3<T>], out: &mut [Vec3<T>], tol: Option<T>) -> Resul
 }
 
 /// [`super::exp`] of each vector.
+///
+/// Vectorised (AVX2 where the CPU has it, detected at run time); bitwise equal to
+/// [`super::exp`] of each element.
 pub fn exp<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
-    map(w, out, super::exp)
+    same_len(w, out)?;
+    super::kernels::exp_slice(w, out);
+    Ok(())
 }
 
 /// [`super::log`] of each matrix, validated or projected as `check` says.
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::log_checked`] / [`super::log`] of each
+/// element.
 pub fn log<T: Real>(r: &[Mat3<T>], out: &mut [Vec3<T>], check: Check<T>) -> Result<(), Error<T>> {
-    match check {
-        Check::Raise { tol } => try_map(r, out, |m| super::log_checked(m, tol)),
-        Check::Project => map(r, out, |m| super::log(&super::nearest_rotation(m))),
-        Check::Unchecked => map(r, out, super::log),
-    }
+    same_len(r, out)?;
+    super::kernels::log_checked_slice(r, out, check)
+        .map_err(|(index, reason)| Error::Invalid { index, reason })
 }
 
 /// [`super::nearest_rotation`] of each matrix.

@@ -16,7 +16,7 @@
 //! negligible term (≤ 0.5 ulp + |k|·ulp(lo)); each component then carries one more rounding.
 
 use super::log::unit_parts;
-use super::norm::norm3;
+use super::norm::{norm3, unit3};
 use super::{Mat3, Vec3, log};
 use crate::Real;
 
@@ -131,7 +131,7 @@ impl<T: Real> Family<T> {
         Some(Self {
             base,
             theta: T::TWO * n.atan2(qw),
-            u: [v[0] / n, v[1] / n, v[2] / n],
+            u: unit3(&v),
             mirror: qw == T::ZERO,
         })
     }
@@ -154,7 +154,7 @@ impl<T: Real> Family<T> {
         Some(Self {
             base: *w,
             theta,
-            u: [w[0] / theta, w[1] / theta, w[2] / theta],
+            u: unit3(w),
             mirror: false,
         })
     }

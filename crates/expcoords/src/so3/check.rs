@@ -2,6 +2,7 @@
 
 use super::{Invalid, Mat3, Vec3, log};
 use crate::Real;
+use crate::lanes::{Lanes, max};
 
 /// How far a matrix is from SO(3).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,15 +29,24 @@ pub fn diagnostics<T: Real>(r: &Mat3<T>) -> Diagnostics<T> {
             det: T::NAN,
         };
     }
+    let (defect, det) = defect_det::<T, T>(r);
+    Diagnostics { defect, det }
+}
+
+/// max|RᵀR − I| and det R (columns c: the six distinct entries of the Gram matrix, and
+/// c₀·(c₁ × c₂)); one text for one element and for a block. Finite input.
+#[inline(always)]
+pub(crate) fn defect_det<T: Real, V: Lanes<T>>(r: &[[V; 3]; 3]) -> (V, V) {
     let col = |j: usize| [r[0][j], r[1][j], r[2][j]];
-    let dot = |a: &Vec3<T>, b: &Vec3<T>| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let dot = |a: &[V; 3], b: &[V; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let c = [col(0), col(1), col(2)];
-    let mut defect = T::ZERO;
+    let one = V::splat(T::ONE);
+    let mut defect = V::splat(T::ZERO);
     for i in 0..3 {
         for j in i..3 {
             let g = dot(&c[i], &c[j]);
-            let e = if i == j { g - T::ONE } else { g };
-            defect = defect.max(e.abs());
+            let e = if i == j { g - one } else { g };
+            defect = max(defect, e.abs_l());
         }
     }
     let cross = [
@@ -44,10 +54,7 @@ pub fn diagnostics<T: Real>(r: &Mat3<T>) -> Diagnostics<T> {
         c[1][2] * c[2][0] - c[1][0] * c[2][2],
         c[1][0] * c[2][1] - c[1][1] * c[2][0],
     ];
-    Diagnostics {
-        defect,
-        det: dot(&c[0], &cross),
-    }
+    (defect, dot(&c[0], &cross))
 }
 
 /// True when `r` is finite, det(r) > 0 and max|RᵀR − I| ≤ `tol`

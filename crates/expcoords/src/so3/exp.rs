@@ -2,6 +2,8 @@
 
 use super::{Mat3, Vec3, quat};
 use crate::Real;
+use crate::lanes::Lanes;
+use crate::poly;
 
 /// The rotation `exp(hat(w))`: by Rodrigues, R = I + A·W + B·W² with W = hat(w), θ = |w|,
 /// A = sin θ/θ, B = (1 − cos θ)/θ² (MLS eq. 2.14; Solà et al. eq. 132).
@@ -26,6 +28,30 @@ use crate::Real;
 /// ```
 #[inline]
 pub fn exp<T: Real>(w: &Vec3<T>) -> Mat3<T> {
+    let (r, t) = fast::<T, T>(w[0], w[1], w[2]);
+    if in_fast_range(t) { r } else { slow(w) }
+}
+
+/// θ/2 within the range of the polynomial sin/cos, above the series switch: the common case,
+/// and false for NaN.
+#[inline(always)]
+pub(crate) fn in_fast_range<T: Real>(t: T) -> bool {
+    t >= T::EXP_SERIES_MAX && t * T::HALF <= T::SINCOS_MAX
+}
+
+/// The half-angle form with the vectorisable polynomial sin/cos (valid where
+/// [`in_fast_range`]); also returns θ for that test. One text for one element and for a block.
+#[inline(always)]
+pub(crate) fn fast<T: Real, V: Lanes<T>>(x: V, y: V, z: V) -> ([[V; 3]; 3], V) {
+    let t = (x * x + y * y + z * z).sqrt_l();
+    let (sh, ch) = poly::sincos::<T, V>(t * V::splat(T::HALF));
+    let k = sh / t;
+    (quat::matrix(ch, k * x, k * y, k * z), t)
+}
+
+/// Everything outside the fast range: non-finite, tiny (series), huge (scaled norm, libm).
+#[cold]
+pub(crate) fn slow<T: Real>(w: &Vec3<T>) -> Mat3<T> {
     let [x, y, z] = *w;
     if !(x.is_finite() && y.is_finite() && z.is_finite()) {
         return [[T::NAN; 3]; 3];

@@ -3,6 +3,8 @@
 use super::norm::norm3;
 use super::{Mat3, Vec3, quat};
 use crate::Real;
+use crate::lanes::Lanes;
+use crate::poly;
 
 /// The principal exponential coordinates of `r`: the w with |w| ∈ [0, π] and exp(hat(w)) = r
 /// (MLS Prop. 2.5; Solà et al. eq. 136).
@@ -30,6 +32,68 @@ use crate::Real;
 /// ```
 #[inline]
 pub fn log<T: Real>(r: &Mat3<T>) -> Vec3<T> {
+    let (w, qw, size) = fast::<T, T>(r);
+    if in_fast_range(qw, size) { w } else { slow(r) }
+}
+
+/// The fast path applies: finite entries of moderate size (Σ|rᵢⱼ| ≤ [`Real::BIG`], false for
+/// NaN/∞) and no half-turn tie (q_w > 0).
+#[inline(always)]
+pub(crate) fn in_fast_range<T: Real>(qw: T, size: T) -> bool {
+    qw > T::ZERO && size <= T::BIG
+}
+
+/// Shepperd's quaternion with branch-free pivot selection, θ = 2·atan2(|v|, q_w) by the
+/// polynomial atan, and the series of θ/|v| below [`Real::LOG_SERIES_MAX`]. Returns
+/// (w, q_w, Σ|rᵢⱼ|); valid where [`in_fast_range`]. One text for one element and a block.
+#[inline(always)]
+pub(crate) fn fast<T: Real, V: Lanes<T>>(r: &[[V; 3]; 3]) -> ([V; 3], V, V) {
+    let one = V::splat(T::ONE);
+    let zero = V::splat(T::ZERO);
+    let size = r.iter().flatten().fold(zero, |s, &x| s + x.abs_l());
+    let d0 = ((one + r[0][0]) + r[1][1]) + r[2][2];
+    let d1 = ((one + r[0][0]) - r[1][1]) - r[2][2];
+    let d2 = ((one - r[0][0]) + r[1][1]) - r[2][2];
+    let d3 = ((one - r[0][0]) - r[1][1]) + r[2][2];
+    let (s21, a21) = (r[2][1] - r[1][2], r[2][1] + r[1][2]);
+    let (s02, a02) = (r[0][2] - r[2][0], r[0][2] + r[2][0]);
+    let (s10, a10) = (r[1][0] - r[0][1], r[1][0] + r[0][1]);
+    // The first largest pivot, as the scalar Shepperd routine picks it.
+    let mut q = [d0, s21, s02, s10];
+    let mut best = d0;
+    for (d, cand) in [
+        (d1, [s21, d1, a10, a02]),
+        (d2, [s02, a10, d2, a21]),
+        (d3, [s10, a02, a21, d3]),
+    ] {
+        let take = best.lt_select(d, one, zero);
+        for k in 0..4 {
+            q[k] = take.eq_select(one, cand[k], q[k]);
+        }
+        best = take.eq_select(one, d, best);
+    }
+    let sign = q[0].lt_select(zero, -one, one);
+    let (qw, v) = (q[0] * sign, [q[1] * sign, q[2] * sign, q[3] * sign]);
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt_l();
+    let ratio = n / qw;
+    let series = V::splat(T::TWO) / qw * (one - ratio * ratio / V::splat(T::from_f64(3.0)));
+    let atan = V::splat(T::TWO) * poly::atan2_pos::<T, V>(n, qw) / n;
+    let f = ratio.lt_select(V::splat(T::LOG_SERIES_MAX), series, atan);
+    ([f * v[0], f * v[1], f * v[2]], qw, size)
+}
+
+/// Half turns (the sign rule), non-finite and huge entries: the scalar Shepperd route.
+#[cold]
+pub(crate) fn slow<T: Real>(r: &Mat3<T>) -> Vec3<T> {
+    let big = r.iter().flatten().any(|x| x.abs() > T::BIG);
+    let scaled;
+    let r = if big {
+        // Only non-rotations get here; scale so that no sum can overflow (finite in, finite out).
+        scaled = r.map(|row| row.map(|x| x * T::SCALE_DOWN));
+        &scaled
+    } else {
+        r
+    };
     match unit_parts(r) {
         Some((v, n, qw)) => {
             let f = angle_over_norm(n, qw);

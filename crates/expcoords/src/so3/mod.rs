@@ -15,6 +15,7 @@ mod check;
 mod error;
 mod exp;
 mod hat;
+mod kernels;
 mod log;
 mod norm;
 mod polar;

@@ -11,7 +11,7 @@ pub(crate) fn norm3<T: Real>(v: &[T; 3]) -> T {
     let (s, back) = if m > T::BIG {
         (T::SCALE_DOWN, T::SCALE_UP)
     } else if m < T::SMALL {
-        (T::SCALE_UP, T::SCALE_DOWN)
+        (T::TINY_UP, T::TINY_DOWN)
     } else {
         return (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     };
@@ -27,7 +27,7 @@ pub(crate) fn unit3<T: Real>(v: &[T; 3]) -> [T; 3] {
     let s = if m > T::BIG {
         T::SCALE_DOWN
     } else if m < T::SMALL {
-        T::SCALE_UP
+        T::TINY_UP
     } else {
         T::ONE
     };
@@ -69,5 +69,9 @@ mod tests {
             [0.0, 1.0, 0.0]
         );
         assert_eq!(unit3(&[f64::MAX, 0.0, 0.0]), [1.0, 0.0, 0.0]);
+        // f32: the smallest subnormals still give unit vectors and exact norms.
+        let u = unit3(&[1.093e-43f32, -1.093e-43, 0.0]);
+        assert!(((u[0] * u[0] + u[1] * u[1]) - 1.0).abs() <= 2.0 * f32::EPSILON);
+        assert_eq!(norm3(&[0.0f32, 0.0, 8.4e-45]), 8.4e-45);
     }
 }

@@ -78,10 +78,17 @@ fn newton<T: Real>(a: &Mat3<T>) -> Option<Mat3<T>> {
 #[allow(clippy::needless_range_loop)]
 fn jacobi<T: Real>(a: &Mat3<T>) -> Mat3<T> {
     // Columns of a·V (converging to U·Σ) and of V, stored as column vectors.
-    let scale = a.iter().flatten().fold(T::ZERO, |m, x| m.max(x.abs()));
+    let mut scale = a.iter().flatten().fold(T::ZERO, |m, x| m.max(x.abs()));
     if scale == T::ZERO {
         return identity();
     }
+    // Exact power-of-two prescaling of subnormal-sized input, so that 1/scale stays finite.
+    let a = if scale < T::SMALL {
+        scale = scale * T::TINY_UP;
+        a.map(|row| row.map(|x| x * T::TINY_UP))
+    } else {
+        *a
+    };
     let inv = T::ONE / scale;
     let mut u: [Vec3<T>; 3] = core::array::from_fn(|j| core::array::from_fn(|i| a[i][j] * inv));
     let mut v: [Vec3<T>; 3] = core::array::from_fn(|j| core::array::from_fn(|i| delta(i, j)));

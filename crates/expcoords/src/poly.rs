@@ -1,0 +1,228 @@
+//! Branch-free sin/cos and atan by polynomials, for the vectorised kernels (internal).
+//!
+//! Coefficients: near-minimax Chebyshev fits at 50 digits by `tools/coefficients.py`, in u = x²;
+//! the fits' errors (1e-20 for sin, 6e-22 for cos, 1e-18 for atan in f64; 3e-11, 2e-12, 5e-10 in
+//! f32) are far below half an ulp, so what is left is the rounding of the evaluation: within
+//! 2 ulp of the correctly rounded value (tested against libm below and, end to end, against the
+//! mpmath oracle by the Python suite).
+
+use crate::Real;
+use crate::lanes::Lanes;
+
+/// Per-type coefficient tables (the `Real` impls point their hidden constants here).
+pub(crate) mod f64c {
+
+    pub(crate) const SIN: &[f64] = &[
+        -7.586697117706918e-13,
+        1.6058531618986147e-10,
+        -2.5052106232447578e-08,
+        2.7557319219339167e-06,
+        -0.00019841269841265065,
+        0.008333333333333331,
+        -0.16666666666666666,
+    ];
+    pub(crate) const COS: &[f64] = &[
+        4.7458719020432915e-14,
+        -1.1470460887609959e-11,
+        2.087675579108042e-09,
+        -2.7557319221402824e-07,
+        2.4801587301584645e-05,
+        -0.0013888888888888887,
+        0.041666666666666664,
+    ];
+    pub(crate) const ATAN: &[f64] = &[
+        0.016285756855221028,
+        -0.034570561981427744,
+        0.04551593220626549,
+        -0.05230454270650244,
+        0.05878928997834775,
+        -0.06666424885738255,
+        0.07692296375032143,
+        -0.09090908753500877,
+        0.11111111105155447,
+        -0.14285714285659828,
+        0.19999999999999804,
+        -0.3333333333333333,
+    ];
+    pub(crate) const PIO2: [f64; 3] = [
+        1.5707963267341256,
+        6.077100506303966e-11,
+        2.0222662487959506e-21,
+    ];
+    pub(crate) const PIO4: [f64; 2] = [core::f64::consts::FRAC_PI_4, 3.061616997868383e-17];
+    pub(crate) const PIO2_HILO: [f64; 2] = [core::f64::consts::FRAC_PI_2, 6.123233995736766e-17];
+    pub(crate) const TAN_PI_8: f64 = 0.41421356237309503;
+    pub(crate) const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
+    pub(crate) const SINCOS_MAX: f64 = 524288.0;
+}
+
+/// f32 coefficient tables.
+pub(crate) mod f32c {
+
+    pub(crate) const SIN: &[f32] = &[2.7249926e-06, -0.00019840087, 0.008333332, -0.16666667];
+    pub(crate) const COS: &[f32] = &[-2.730096e-07, 2.48006e-05, -0.0013888888, 0.041666668];
+    pub(crate) const ATAN: &[f32] = &[
+        0.050481386,
+        -0.08624676,
+        0.11071365,
+        -0.14284152,
+        0.19999978,
+        -0.33333334,
+    ];
+    pub(crate) const PIO2: [f32; 3] = [1.5708008, -4.4535846e-06, -8.705516e-10];
+    pub(crate) const PIO4: [f32; 2] = [core::f32::consts::FRAC_PI_4, -2.1855694e-08];
+    pub(crate) const PIO2_HILO: [f32; 2] = [core::f32::consts::FRAC_PI_2, -4.371139e-08];
+    pub(crate) const TAN_PI_8: f32 = 0.41421357;
+    pub(crate) const FRAC_2_PI: f32 = core::f32::consts::FRAC_2_PI;
+    pub(crate) const SINCOS_MAX: f32 = 2048.0;
+}
+
+#[inline(always)]
+fn horner<T: Real, V: Lanes<T>>(u: V, c: &[T]) -> V {
+    let mut acc = V::splat(c[0]);
+    for &k in &c[1..] {
+        acc = acc * u + V::splat(k);
+    }
+    acc
+}
+
+/// (sin h, cos h) for 0 ≤ h ≤ [`PolyCoeffs::SINCOS_MAX`] (the caller checks the range).
+///
+/// k = ⌊2h/π + 1/2⌋, r = h − k·π/2 by Cody–Waite (exact), then the quadrant of k picks ±sin r,
+/// ±cos r.
+#[inline(always)]
+pub(crate) fn sincos<T: Real, V: Lanes<T>>(h: V) -> (V, V) {
+    let one = V::splat(T::ONE);
+    let half = V::splat(T::HALF);
+    let k = (h * V::splat(T::FRAC_2_PI) + half).floor_l();
+    let r = ((h - k * V::splat(T::PIO2[0])) - k * V::splat(T::PIO2[1])) - k * V::splat(T::PIO2[2]);
+    let u = r * r;
+    let s = r + r * u * horner(u, T::SIN);
+    let c = (one - half * u) + u * u * horner(u, T::COS);
+    // Quadrant q = k mod 4 ∈ {0, 1, 2, 3}: sin h = (s, c, −s, −c)[q], cos h = (c, −s, −c, s)[q].
+    let quarter = V::splat(T::HALF * T::HALF);
+    let q = k - V::splat(T::TWO + T::TWO) * (k * quarter).floor_l();
+    let odd = q - V::splat(T::TWO) * (q * half).floor_l(); // 0 or 1
+    let (sin_r, cos_r) = (odd.eq_select(one, c, s), odd.eq_select(one, s, c));
+    let neg_sin = q.lt_select(V::splat(T::TWO), one, -one); // − for q ∈ {2, 3}
+    // − for q ∈ {1, 2}, i.e. (q − 3/2)² < 1.
+    let d = q - V::splat(T::ONE + T::HALF);
+    let neg_cos = (d * d).lt_select(one, -one, one);
+    (sin_r * neg_sin, cos_r * neg_cos)
+}
+
+/// atan(y/x) ∈ [0, π/2] for 0 ≤ y, 0 < x, all finite (the caller checks).
+///
+/// With a = min/max ∈ [0, 1]: above tan(π/8), atan a = π/4 + atan((a − 1)/(a + 1)); then the
+/// polynomial; then π/2 − · when y > x. The π/4 and π/2 constants are added as hi + lo.
+#[inline(always)]
+pub(crate) fn atan2_pos<T: Real, V: Lanes<T>>(y: V, x: V) -> V {
+    let one = V::splat(T::ONE);
+    let zero = V::splat(T::ZERO);
+    let swap = x.lt_select(y, one, zero); // y > x
+    let (num, den) = (swap.eq_select(one, x, y), swap.eq_select(one, y, x));
+    let a = num / den;
+    let big = V::splat(T::TAN_PI_8).lt_select(a, one, zero);
+    let b = big.eq_select(one, (a - one) / (a + one), a);
+    let u = b * b;
+    let p = b + b * u * horner(u, T::ATAN);
+    let psi = big.eq_select(one, V::splat(T::PIO4[0]) + (p + V::splat(T::PIO4[1])), p);
+    swap.eq_select(
+        one,
+        (V::splat(T::PIO2_HILO[0]) - psi) + V::splat(T::PIO2_HILO[1]),
+        psi,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lanes::{LANES, Pack};
+
+    fn ulps(a: f64, b: f64) -> f64 {
+        (a - b).abs() / (b.abs().max(f64::MIN_POSITIVE) * f64::EPSILON)
+    }
+
+    #[test]
+    fn sincos_f64_within_two_ulp_of_libm() {
+        let mut worst: f64 = 0.0;
+        let mut h = 1e-3f64;
+        while h < f64::SINCOS_MAX {
+            for k in 0..64 {
+                let x = h * (1.0 + k as f64 / 64.0);
+                let (s, c) = sincos::<f64, f64>(x);
+                // Compare in absolute terms near zeros of sin/cos (|value| < 1e-3: 2 ulp of 1).
+                let (ls, lc) = x.sin_cos();
+                let es = if ls.abs() < 1e-3 {
+                    (s - ls).abs() / f64::EPSILON
+                } else {
+                    ulps(s, ls)
+                };
+                let ec = if lc.abs() < 1e-3 {
+                    (c - lc).abs() / f64::EPSILON
+                } else {
+                    ulps(c, lc)
+                };
+                worst = worst.max(es).max(ec);
+            }
+            h *= 1.37;
+        }
+        assert!(worst <= 2.0, "{worst}");
+    }
+
+    #[test]
+    fn sincos_f32_within_two_ulp() {
+        let mut worst: f64 = 0.0;
+        for i in 0..200_000 {
+            let x = (i as f32) * 0.01;
+            if x > f32::SINCOS_MAX {
+                break;
+            }
+            let (s, c) = sincos::<f32, f32>(x);
+            let (ls, lc) = f64::from(x).sin_cos();
+            let es = (f64::from(s) - ls).abs() / (ls.abs().max(1e-3) * f64::from(f32::EPSILON));
+            let ec = (f64::from(c) - lc).abs() / (lc.abs().max(1e-3) * f64::from(f32::EPSILON));
+            worst = worst.max(es).max(ec);
+        }
+        assert!(worst <= 2.0, "{worst}");
+    }
+
+    #[test]
+    fn atan2_within_two_ulp() {
+        let (mut worst, mut f32_worst): (f64, f64) = (0.0, 0.0);
+        for i in 0..=4000 {
+            let t = f64::from(i) / 4000.0 * core::f64::consts::FRAC_PI_2;
+            for (y, x) in [
+                (t.sin(), t.cos()),
+                (t.sin() * 3e-5, t.cos() * 3e-5),
+                (t, 1.0),
+            ] {
+                if x <= 0.0 {
+                    continue;
+                }
+                let a = atan2_pos::<f64, f64>(y, x);
+                let e = y.atan2(x);
+                worst = worst.max((a - e).abs() / (e.abs().max(f64::MIN_POSITIVE) * f64::EPSILON));
+                let a32 = atan2_pos::<f32, f32>(y as f32, x as f32);
+                let e32 = (y as f32 as f64).atan2(x as f32 as f64);
+                let r =
+                    (f64::from(a32) - e32).abs() / (e32.abs().max(1e-30) * f64::from(f32::EPSILON));
+                f32_worst = f32_worst.max(r);
+            }
+        }
+        assert!(worst <= 2.0, "{worst}");
+        // f32 includes the final rounding to f32 and the π/4 cancellation just above tan(π/8).
+        assert!(f32_worst <= 2.0, "{f32_worst}");
+    }
+
+    #[test]
+    fn pack_equals_scalar_bitwise() {
+        let xs: [f64; LANES] = core::array::from_fn(|i| 0.3 + 1234.5 * i as f64);
+        let (s, c) = sincos::<f64, Pack<f64>>(Pack(xs));
+        for (i, &x) in xs.iter().enumerate() {
+            let (s1, c1) = sincos::<f64, f64>(x);
+            assert_eq!(s.0[i].to_bits(), s1.to_bits());
+            assert_eq!(c.0[i].to_bits(), c1.to_bits());
+        }
+    }
+}

@@ -1,0 +1,159 @@
+//! Vectorised batch kernels with run-time CPU dispatch (internal).
+//!
+//! Each kernel runs the single-element text of `exp.rs`/`log.rs`/`check.rs` on blocks of
+//! [`LANES`] elements ([`Pack`]), then recomputes with the scalar function the few lanes outside
+//! the fast path (tiny, huge, non-finite, half-turn ties). The results are therefore bitwise
+//! those of the single-element functions. On x86-64 with AVX2 (detected at run time, so one
+//! portable build is fast everywhere) the same code is compiled a second time for AVX2; Rust
+//! never contracts to FMA, so both builds round identically.
+
+#![allow(unsafe_code)]
+
+use super::{Check, Invalid, Mat3, Vec3, check, exp, log};
+use crate::Real;
+use crate::lanes::{LANES, Pack, lane};
+
+#[inline(always)]
+fn exp_blocks<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) {
+    let mut wc = w.chunks_exact(LANES);
+    let mut oc = out.chunks_exact_mut(LANES);
+    for (wi, oi) in (&mut wc).zip(&mut oc) {
+        let col = |k: usize| Pack(core::array::from_fn(|i| wi[i][k]));
+        let (r, t) = exp::fast::<T, Pack<T>>(col(0), col(1), col(2));
+        for i in 0..LANES {
+            oi[i] = if exp::in_fast_range(t.0[i]) {
+                lane(&r, i)
+            } else {
+                exp::slow(&wi[i])
+            };
+        }
+    }
+    for (wi, oi) in wc.remainder().iter().zip(oc.into_remainder()) {
+        *oi = super::exp(wi);
+    }
+}
+
+/// Outcome of one element of a checked log.
+#[inline(always)]
+fn log_element<T: Real>(
+    r: &Mat3<T>,
+    fast: Vec3<T>,
+    ok: bool,
+    check: Option<(T, T, T)>,
+) -> Result<Vec3<T>, Invalid<T>> {
+    if let Some((defect, det, tol)) = check {
+        if !r.iter().flatten().all(|x| x.is_finite()) {
+            return Ok([T::NAN; 3]);
+        }
+        if det <= T::ZERO || defect > tol {
+            return Err(Invalid::NotRotation { det, defect, tol });
+        }
+    }
+    Ok(if ok { fast } else { log::slow(r) })
+}
+
+#[inline(always)]
+fn log_blocks<T: Real>(
+    r: &[Mat3<T>],
+    out: &mut [Vec3<T>],
+    tol: Option<T>,
+) -> Result<(), (usize, Invalid<T>)> {
+    let mut rc = r.chunks_exact(LANES);
+    let mut oc = out.chunks_exact_mut(LANES);
+    let mut base = 0;
+    for (ri, oi) in (&mut rc).zip(&mut oc) {
+        let m: [[Pack<T>; 3]; 3] = core::array::from_fn(|a| {
+            core::array::from_fn(|b| Pack(core::array::from_fn(|i| ri[i][a][b])))
+        });
+        let (w, qw, size) = log::fast::<T, Pack<T>>(&m);
+        let dd = tol.map(|_| check::defect_det::<T, Pack<T>>(&m));
+        for i in 0..LANES {
+            let fast = [w[0].0[i], w[1].0[i], w[2].0[i]];
+            let ok = log::in_fast_range(qw.0[i], size.0[i]);
+            let c = match (tol, dd) {
+                (Some(t), Some((d, e))) => Some((d.0[i], e.0[i], t)),
+                _ => None,
+            };
+            oi[i] = log_element(&ri[i], fast, ok, c).map_err(|e| (base + i, e))?;
+        }
+        base += LANES;
+    }
+    for (k, (ri, oi)) in rc.remainder().iter().zip(oc.into_remainder()).enumerate() {
+        *oi = match tol {
+            Some(t) => super::log_checked(ri, t).map_err(|e| (base + k, e))?,
+            None => super::log(ri),
+        };
+    }
+    Ok(())
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn exp_avx2<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) {
+    exp_blocks(w, out)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn log_avx2<T: Real>(
+    r: &[Mat3<T>],
+    out: &mut [Vec3<T>],
+    tol: Option<T>,
+) -> Result<(), (usize, Invalid<T>)> {
+    log_blocks(r, out, tol)
+}
+
+#[inline]
+fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// `out[i] = exp(w[i])` for equal-length slices.
+pub(crate) fn exp_slice<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) {
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2() {
+        // SAFETY: AVX2 is available on this CPU (checked at run time just above).
+        return unsafe { exp_avx2(w, out) };
+    }
+    exp_blocks(w, out)
+}
+
+/// `out[i] = log(r[i])` (checked with `tol` when given; unchecked otherwise); the first invalid
+/// element stops the loop.
+pub(crate) fn log_slice<T: Real>(
+    r: &[Mat3<T>],
+    out: &mut [Vec3<T>],
+    tol: Option<T>,
+) -> Result<(), (usize, Invalid<T>)> {
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2() {
+        // SAFETY: AVX2 is available on this CPU (checked at run time just above).
+        return unsafe { log_avx2(r, out, tol) };
+    }
+    log_blocks(r, out, tol)
+}
+
+/// `log` under a [`Check`] mode, for slices.
+pub(crate) fn log_checked_slice<T: Real>(
+    r: &[Mat3<T>],
+    out: &mut [Vec3<T>],
+    check: Check<T>,
+) -> Result<(), (usize, Invalid<T>)> {
+    match check {
+        Check::Raise { tol } => log_slice(r, out, Some(tol)),
+        Check::Unchecked => log_slice(r, out, None),
+        Check::Project => {
+            for (o, m) in out.iter_mut().zip(r) {
+                *o = super::log(&super::nearest_rotation(m));
+            }
+            Ok(())
+        }
+    }
+}
