@@ -28,8 +28,8 @@ rust-test:
 
 py-test: build
 	$(PY) -m pytest -q
-	$(PY) -m ruff check python tests benchmarks
-	$(PY) -m ruff format --check python tests benchmarks
+	$(PY) -m ruff check python tests benchmarks tools
+	$(PY) -m ruff format --check python tests benchmarks tools
 	$(PY) -m mypy python/expcoords
 	$(PY) -m mypy.stubtest expcoords --allowlist stubtest-allowlist.txt
 

@@ -1,4 +1,4 @@
-"""Derive the polynomial coefficients of the vectorised sin/cos/atan kernels (crates/expcoords/src/poly.rs).
+"""Derive the coefficients of the vectorised sin/cos/atan kernels (crates/expcoords/src/poly.rs).
 
 Near-minimax Chebyshev fits at 50 digits (mpmath.chebyfit), in u = x², printed as Rust literals
 with the fit's error bound. Run: python tools/coefficients.py
