@@ -92,3 +92,90 @@ pub fn diagnostics<T: Real>(
 ) -> Result<(), Error<T>> {
     map(r, out, super::diagnostics)
 }
+
+// --- Jacobians ---
+
+/// Applies an infallible two-argument element function; `a`, `b` and `out` must have one length
+/// (else [`Error::Length`] with `input` the length of `a` and `output` the first that differs).
+fn map2<A, B, C, T>(
+    a: &[A],
+    b: &[B],
+    out: &mut [C],
+    f: impl Fn(&A, &B) -> C,
+) -> Result<(), Error<T>> {
+    same_len(a, b)?;
+    same_len(a, out)?;
+    for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
+        *o = f(x, y);
+    }
+    Ok(())
+}
+
+/// [`super::left_jacobian`] of each vector.
+pub fn left_jacobian<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
+    map(w, out, super::left_jacobian)
+}
+
+/// [`super::right_jacobian`] of each vector.
+pub fn right_jacobian<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
+    map(w, out, super::right_jacobian)
+}
+
+/// [`super::left_jacobian_inv`] of each vector.
+pub fn left_jacobian_inv<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
+    map(w, out, super::left_jacobian_inv)
+}
+
+/// [`super::right_jacobian_inv`] of each vector.
+pub fn right_jacobian_inv<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
+    map(w, out, super::right_jacobian_inv)
+}
+
+/// [`super::exp_derivative`] of each vector: `out[k][i]` = ∂exp(w_k)/∂wᵢ.
+pub fn exp_derivative<T: Real>(w: &[Vec3<T>], out: &mut [[Mat3<T>; 3]]) -> Result<(), Error<T>> {
+    map(w, out, super::exp_derivative)
+}
+
+/// [`super::left_jacobian_apply`] of each pair `(w[k], v[k])`.
+///
+/// ```
+/// use expcoords::so3::{self, batch};
+/// let (w, v) = ([[0.1f64, 0.2, 0.3]; 2], [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
+/// let mut out = [[0.0; 3]; 2];
+/// batch::left_jacobian_apply(&w, &v, &mut out).unwrap();
+/// assert_eq!(out[1], so3::left_jacobian_apply(&w[1], &v[1]));
+/// ```
+pub fn left_jacobian_apply<T: Real>(
+    w: &[Vec3<T>],
+    v: &[Vec3<T>],
+    out: &mut [Vec3<T>],
+) -> Result<(), Error<T>> {
+    map2(w, v, out, super::left_jacobian_apply)
+}
+
+/// [`super::right_jacobian_apply`] of each pair `(w[k], v[k])`.
+pub fn right_jacobian_apply<T: Real>(
+    w: &[Vec3<T>],
+    v: &[Vec3<T>],
+    out: &mut [Vec3<T>],
+) -> Result<(), Error<T>> {
+    map2(w, v, out, super::right_jacobian_apply)
+}
+
+/// [`super::left_jacobian_inv_apply`] of each pair `(w[k], v[k])`.
+pub fn left_jacobian_inv_apply<T: Real>(
+    w: &[Vec3<T>],
+    v: &[Vec3<T>],
+    out: &mut [Vec3<T>],
+) -> Result<(), Error<T>> {
+    map2(w, v, out, super::left_jacobian_inv_apply)
+}
+
+/// [`super::right_jacobian_inv_apply`] of each pair `(w[k], v[k])`.
+pub fn right_jacobian_inv_apply<T: Real>(
+    w: &[Vec3<T>],
+    v: &[Vec3<T>],
+    out: &mut [Vec3<T>],
+) -> Result<(), Error<T>> {
+    map2(w, v, out, super::right_jacobian_inv_apply)
+}
