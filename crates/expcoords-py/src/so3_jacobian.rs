@@ -1,8 +1,453 @@
 //! Jacobians of SO(3): left/right Jacobians, inverses, derivative of exp.
+//!
+//! Bindings only: the element functions are `expcoords::so3`'s; this file does dtype dispatch,
+//! shape checks, broadcasting of the two-argument `*_apply` forms and the batch loop.
 
+use expcoords::so3::{self, Mat3, Vec3};
+use numpy::ndarray::IxDyn;
+use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
+use crate::arrays::{
+    batch_shape, c_order, chunks, chunks_mut, drive, flat, floats, fresh_slice, joined, map_unary,
+    never, new_array, shape_str, Float, Floats,
+};
+
+/// An element function from a vector to a matrix, as a (..., 3) -> (..., 3, 3) array function.
+fn unary_matrix<'py, T: Float>(
+    py: Python<'py>,
+    a: &Bound<'py, PyArrayDyn<T>>,
+    f: fn(&Vec3<T>) -> Mat3<T>,
+) -> PyResult<Bound<'py, PyAny>> {
+    map_unary(
+        py,
+        a,
+        "w",
+        &[3],
+        &[3, 3],
+        None,
+        |w: &[T; 3]| Ok(flat(f(w))),
+        never,
+    )
+    .map(Bound::into_any)
+}
+
+/// Broadcast shape of the batch shapes of `w` and `v` (numpy's rules and wording).
+fn broadcast(a: &[usize], b: &[usize], full_a: &[usize], full_b: &[usize]) -> PyResult<Vec<usize>> {
+    let n = a.len().max(b.len());
+    let dim = |s: &[usize], k: usize| {
+        if k + s.len() >= n {
+            s[k + s.len() - n]
+        } else {
+            1
+        }
+    };
+    (0..n)
+        .map(|k| {
+            let (da, db) = (dim(a, k), dim(b, k));
+            if da == db || db == 1 {
+                Ok(da)
+            } else if da == 1 {
+                Ok(db)
+            } else {
+                Err(PyValueError::new_err(format!(
+                    "operands could not be broadcast together with shapes {} {} (`w`, `v`)",
+                    shape_str(full_a),
+                    shape_str(full_b)
+                )))
+            }
+        })
+        .collect()
+}
+
+/// `f(w, v)` elementwise over the broadcast batch of `w` (..., 3) and `v` (..., 3) -> (..., 3).
+fn binary_vector<'py, T: Float>(
+    py: Python<'py>,
+    w: &Bound<'py, PyArrayDyn<T>>,
+    v: &Bound<'py, PyArrayDyn<T>>,
+    f: fn(&Vec3<T>, &Vec3<T>) -> Vec3<T>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let (wr, vr) = (w.readonly(), v.readonly());
+    let wb = batch_shape(wr.shape(), &[3], "w")?;
+    let vb = batch_shape(vr.shape(), &[3], "v")?;
+    let shape = broadcast(wb, vb, wr.shape(), vr.shape())?;
+    let full = joined(&shape, &[3]);
+    let (wa, va) = (wr.as_array(), vr.as_array());
+    let wv = wa
+        .broadcast(IxDyn(&full))
+        .ok_or_else(|| PyValueError::new_err("`w` does not broadcast"))?;
+    let vv = va
+        .broadcast(IxDyn(&full))
+        .ok_or_else(|| PyValueError::new_err("`v` does not broadcast"))?;
+    let (wc, vc) = (c_order(wv), c_order(vv));
+    let ws = chunks::<T, 3>(wc.as_slice().unwrap_or(&[]));
+    let vs = chunks::<T, 3>(vc.as_slice().unwrap_or(&[]));
+    let packed: Vec<[T; 6]> = ws
+        .iter()
+        .zip(vs)
+        .map(|(a, b)| [a[0], a[1], a[2], b[0], b[1], b[2]])
+        .collect();
+    let res = new_array::<T>(py, &full);
+    drive(
+        py,
+        &packed,
+        chunks_mut::<T, 3>(fresh_slice(&res)),
+        |p: &[T; 6]| Ok::<_, core::convert::Infallible>(f(&[p[0], p[1], p[2]], &[p[3], p[4], p[5]])),
+    )
+    .map_err(|(_, e): (usize, core::convert::Infallible)| -> PyErr { match e {} })?;
+    Ok(res.into_any())
+}
+
+/// Dispatches a two-argument function: float32 only when both are float32, else float64.
+fn dispatch_binary<'py>(
+    py: Python<'py>,
+    w: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+    f64_fn: fn(&Vec3<f64>, &Vec3<f64>) -> Vec3<f64>,
+    f32_fn: fn(&Vec3<f32>, &Vec3<f32>) -> Vec3<f32>,
+) -> PyResult<Bound<'py, PyAny>> {
+    match (floats(w, "w")?, floats(v, "v")?) {
+        (Floats::F32(a), Floats::F32(b)) => binary_vector(py, &a, &b, f32_fn),
+        (Floats::F64(a), Floats::F64(b)) => binary_vector(py, &a, &b, f64_fn),
+        (Floats::F64(a), Floats::F32(b)) => {
+            binary_vector(py, &a, &b.cast_array::<f64>(false)?, f64_fn)
+        }
+        (Floats::F32(a), Floats::F64(b)) => {
+            binary_vector(py, &a.cast_array::<f64>(false)?, &b, f64_fn)
+        }
+    }
+}
+
+/// Left Jacobian of SO(3): ``J_l(w) = I + B W + C W^2``, W = hat(w).
+///
+/// The perturbation appears on the left: ``exp(w + d) ≈ exp(J_l(w) d) exp(w)`` for small d.
+/// B = (1 - cos θ)/θ² (computed as ½(sin(θ/2)/(θ/2))²), C = (θ - sin θ)/θ³ (Taylor series
+/// in θ² below θ = 1, closed form above); huge |w| uses an exactly scaled vector so W² cannot
+/// overflow. ``J_l = exp(w) @ J_r``, ``J_l(w) == J_r(w).T == J_r(-w)`` bitwise.
+///
+/// Accuracy: <= 2 eps entrywise, |error| / max(1, |entry|) (float64), <= 4 eps32 (float32),
+/// for every finite w, which always gives a finite matrix; NaN/Inf gives NaN for that element.
+///
+/// Parameters
+/// ----------
+/// w : array_like, shape (..., 3)
+///
+/// Returns
+/// -------
+/// ndarray, shape (..., 3, 3)
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> w = np.array([0.1, -0.2, 0.3])
+/// >>> bool(np.allclose(so3.left_jacobian(w), so3.exp(w) @ so3.right_jacobian(w)))
+/// True
+/// >>> so3.left_jacobian(np.zeros(3, dtype=np.float32)).dtype
+/// dtype('float32')
+#[pyfunction]
+#[pyo3(signature = (w))]
+fn left_jacobian<'py>(py: Python<'py>, w: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    dispatch!(w, "w", |a| unary_matrix(py, &a, so3::left_jacobian))
+}
+
+/// Right Jacobian of SO(3): ``J_r(w) = J_l(-w) = J_l(w).T = I - B W + C W^2``.
+///
+/// The perturbation appears on the right: ``exp(w + d) ≈ exp(w) exp(J_r(w) d)`` for small d;
+/// ``dR/dw_i = R @ hat(J_r(w)[:, i])`` (see `exp_derivative`). Coefficients and accuracy as
+/// for `left_jacobian` (<= 2 eps entrywise, float32 <= 4 eps32).
+///
+/// Parameters
+/// ----------
+/// w : array_like, shape (..., 3)
+///
+/// Returns
+/// -------
+/// ndarray, shape (..., 3, 3)
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> w = np.array([0.3, -1.2, 2.0])
+/// >>> bool(np.array_equal(so3.right_jacobian(w), so3.left_jacobian(w).T))
+/// True
+#[pyfunction]
+#[pyo3(signature = (w))]
+fn right_jacobian<'py>(py: Python<'py>, w: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    dispatch!(w, "w", |a| unary_matrix(py, &a, so3::right_jacobian))
+}
+
+/// Inverse of the left Jacobian: ``J_l(w)^-1 = I - W/2 + D W^2``.
+///
+/// The derivative of log under a perturbation on the left:
+/// ``log(exp(d) R) ≈ log(R) + J_l^-1(log R) d``. D = (1 - (θ/2) cot(θ/2))/θ² by its
+/// Bernoulli series 1/12 + θ²/720 + θ⁴/30240 + ... below θ = 2, then
+/// 1/θ² - 1/(2θ tan(θ/2)) (never (1 + cos θ)/sin θ).
+///
+/// Poles at θ = 2πk, k >= 1, where exp is not locally invertible: 2πk is not a float, so the
+/// nearest inputs give huge finite entries (about 1e16 in float64, 1e7 in float32); an entry
+/// is inf (or NaN where inf meets a zero component) only if sin(θ/2) rounds to 0. Nothing
+/// raises. Accuracy: <= 2 eps entrywise, |error| / max(1, |entry|), away from the poles
+/// (float32 <= 4 eps32); near a pole the rounding of θ = |w| is amplified by θ/|θ - 2πk|.
+///
+/// Parameters
+/// ----------
+/// w : array_like, shape (..., 3)
+///
+/// Returns
+/// -------
+/// ndarray, shape (..., 3, 3)
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> w = np.array([0.5, -0.25, 1.5])
+/// >>> bool(np.allclose(so3.left_jacobian(w) @ so3.left_jacobian_inv(w), np.eye(3)))
+/// True
+#[pyfunction]
+#[pyo3(signature = (w))]
+fn left_jacobian_inv<'py>(py: Python<'py>, w: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    dispatch!(w, "w", |a| unary_matrix(py, &a, so3::left_jacobian_inv))
+}
+
+/// Inverse of the right Jacobian: ``J_r(w)^-1 = I + W/2 + D W^2 = J_l(w)^-1 .T``.
+///
+/// The derivative of log on the right: ``log(R exp(d)) ≈ log(R) + J_r^-1(log R) d``, i.e.
+/// d log = J_r^-1(log R) for right perturbations. Coefficient, poles (θ = 2πk, k >= 1) and
+/// accuracy as for `left_jacobian_inv`.
+///
+/// Parameters
+/// ----------
+/// w : array_like, shape (..., 3)
+///
+/// Returns
+/// -------
+/// ndarray, shape (..., 3, 3)
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> w = np.array([0.5, -0.25, 1.5])
+/// >>> bool(np.allclose(so3.right_jacobian_inv(w) @ so3.right_jacobian(w), np.eye(3)))
+/// True
+#[pyfunction]
+#[pyo3(signature = (w))]
+fn right_jacobian_inv<'py>(py: Python<'py>, w: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    dispatch!(w, "w", |a| unary_matrix(py, &a, so3::right_jacobian_inv))
+}
+
+/// Derivative of exp: ``D[..., i, :, :] = dR/dw_i = R @ hat(J_r(w)[:, i])``, R = exp(w).
+///
+/// Accuracy: <= 2 eps entrywise, |error| / max(1, |entry|) (float64), <= 4 eps32 (float32),
+/// for θ <= 10; beyond, the rounding of θ itself (θ·eps/2) is the conditioning, as for `exp`.
+///
+/// Parameters
+/// ----------
+/// w : array_like, shape (..., 3)
+///
+/// Returns
+/// -------
+/// ndarray, shape (..., 3, 3, 3)
+///     Index ``[..., i, :, :]`` is the partial derivative of ``exp(w)`` along ``w_i``.
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> D = so3.exp_derivative([0.0, 0.0, 0.0])
+/// >>> bool(np.array_equal(D, so3.hat(np.eye(3))))
+/// True
+#[pyfunction]
+#[pyo3(signature = (w))]
+fn exp_derivative<'py>(py: Python<'py>, w: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn go<'py, T: Float>(
+        py: Python<'py>,
+        a: &Bound<'py, PyArrayDyn<T>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        map_unary(
+            py,
+            a,
+            "w",
+            &[3],
+            &[3, 3, 3],
+            None,
+            |w: &[T; 3]| {
+                let d = so3::exp_derivative(w);
+                let mut o = [T::default(); 27];
+                for (dst, src) in o.chunks_exact_mut(9).zip(d) {
+                    dst.copy_from_slice(&flat(src));
+                }
+                Ok(o)
+            },
+            never,
+        )
+        .map(Bound::into_any)
+    }
+    dispatch!(w, "w", |a| go(py, &a))
+}
+
+/// ``J_l(w) @ v`` without forming the matrix: ``v + B (w × v) + C (w × (w × v))``.
+///
+/// `w` and `v` broadcast against each other like numpy (batch dimensions; the trailing 3
+/// stays); float32 only when both are float32. NaN/Inf in either gives NaN for that element.
+/// Accuracy: <= 3 eps per component relative to sum_j max(1, |J_ij|) |v_j| (float32 <= 4 eps32).
+///
+/// Parameters
+/// ----------
+/// w : array_like, shape (..., 3)
+/// v : array_like, shape (..., 3)
+///
+/// Returns
+/// -------
+/// ndarray, shape (broadcast batch, 3)
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> w, v = np.array([0.1, 0.2, -0.3]), np.eye(3)
+/// >>> bool(np.allclose(so3.left_jacobian_apply(w, v), v @ so3.left_jacobian(w).T))
+/// True
+#[pyfunction]
+#[pyo3(signature = (w, v))]
+fn left_jacobian_apply<'py>(
+    py: Python<'py>,
+    w: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
+    dispatch_binary(
+        py,
+        w,
+        v,
+        so3::left_jacobian_apply,
+        so3::left_jacobian_apply,
+    )
+}
+
+/// ``J_r(w) @ v`` without forming the matrix: ``v - B (w × v) + C (w × (w × v))``.
+///
+/// Broadcasting, dtypes and accuracy as for `left_jacobian_apply`.
+///
+/// Parameters
+/// ----------
+/// w : array_like, shape (..., 3)
+/// v : array_like, shape (..., 3)
+///
+/// Returns
+/// -------
+/// ndarray, shape (broadcast batch, 3)
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> w, v = np.array([0.1, 0.2, -0.3]), np.array([1.0, 2.0, 3.0])
+/// >>> bool(np.allclose(so3.right_jacobian_apply(w, v), so3.right_jacobian(w) @ v))
+/// True
+#[pyfunction]
+#[pyo3(signature = (w, v))]
+fn right_jacobian_apply<'py>(
+    py: Python<'py>,
+    w: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
+    dispatch_binary(
+        py,
+        w,
+        v,
+        so3::right_jacobian_apply,
+        so3::right_jacobian_apply,
+    )
+}
+
+/// ``J_l(w)^-1 @ v`` without forming the matrix: ``v - (w × v)/2 + D (w × (w × v))``.
+///
+/// Poles as for `left_jacobian_inv`; broadcasting, dtypes and accuracy as for
+/// `left_jacobian_apply`.
+///
+/// Parameters
+/// ----------
+/// w : array_like, shape (..., 3)
+/// v : array_like, shape (..., 3)
+///
+/// Returns
+/// -------
+/// ndarray, shape (broadcast batch, 3)
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> w, v = np.array([0.4, -0.2, 0.9]), np.array([1.0, -2.0, 0.5])
+/// >>> bool(np.allclose(so3.left_jacobian_apply(w, so3.left_jacobian_inv_apply(w, v)), v))
+/// True
+#[pyfunction]
+#[pyo3(signature = (w, v))]
+fn left_jacobian_inv_apply<'py>(
+    py: Python<'py>,
+    w: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
+    dispatch_binary(
+        py,
+        w,
+        v,
+        so3::left_jacobian_inv_apply,
+        so3::left_jacobian_inv_apply,
+    )
+}
+
+/// ``J_r(w)^-1 @ v`` without forming the matrix: ``v + (w × v)/2 + D (w × (w × v))``.
+///
+/// The right derivative of log applied to a tangent vector. Poles as for
+/// `right_jacobian_inv`; broadcasting, dtypes and accuracy as for `left_jacobian_apply`.
+///
+/// Parameters
+/// ----------
+/// w : array_like, shape (..., 3)
+/// v : array_like, shape (..., 3)
+///
+/// Returns
+/// -------
+/// ndarray, shape (broadcast batch, 3)
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import so3
+/// >>> w = np.array([0.4, -0.2, 0.9])
+/// >>> so3.right_jacobian_inv_apply(w, np.zeros((2, 1, 3))).shape
+/// (2, 1, 3)
+#[pyfunction]
+#[pyo3(signature = (w, v))]
+fn right_jacobian_inv_apply<'py>(
+    py: Python<'py>,
+    w: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
+    dispatch_binary(
+        py,
+        w,
+        v,
+        so3::right_jacobian_inv_apply,
+        so3::right_jacobian_inv_apply,
+    )
+}
+
 /// Adds this file's functions to the `so3` submodule.
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(left_jacobian, m)?)?;
+    m.add_function(wrap_pyfunction!(right_jacobian, m)?)?;
+    m.add_function(wrap_pyfunction!(left_jacobian_inv, m)?)?;
+    m.add_function(wrap_pyfunction!(right_jacobian_inv, m)?)?;
+    m.add_function(wrap_pyfunction!(exp_derivative, m)?)?;
+    m.add_function(wrap_pyfunction!(left_jacobian_apply, m)?)?;
+    m.add_function(wrap_pyfunction!(right_jacobian_apply, m)?)?;
+    m.add_function(wrap_pyfunction!(left_jacobian_inv_apply, m)?)?;
+    m.add_function(wrap_pyfunction!(right_jacobian_inv_apply, m)?)?;
     Ok(())
 }
