@@ -37,7 +37,7 @@
 //!   θ = 2, falling to 1.2 eps by 2.5; no cancellation at all beyond π). Never (1 + cos θ)/sin θ.
 //! * Huge θ (a component above [`Real::BIG`]): W² would overflow, so the quadratic terms use
 //!   the exactly scaled vector s = w·2⁻⁶⁰⁰ and the coefficients C·2¹²⁰⁰ = (1 − sin θ/θ)/|s|²,
-//!   D·2¹²⁰⁰ = (1 − h·cot h)/|s|², B·2⁶⁰⁰ = (sin h/h)·(sin h/|s|); θ/2 is formed from |s| so it
+//!   D·2¹²⁰⁰ = 1/|s|² − (h/|s|²)·cot h, B·2⁶⁰⁰ = (sin h/h)·(sin h/|s|); θ/2 is formed from |s| so it
 //!   stays finite even for `[T::MAX; 3]`. Finite input gives finite output (away from the
 //!   poles of the inverses).
 //!
@@ -196,16 +196,18 @@ impl<T: Real> Geo<T> {
             };
             return horner(&C_TAYLOR, n, self.n2);
         }
+        // ((θ − sin θ)/θ)/θ²: θ³ itself would overflow for θ above ~1e102.
         let t = self.t;
-        (t - t.sin_cos().0) / (t * self.n2)
+        (t - t.sin_cos().0) / t / self.n2
     }
 
     /// D scaled to multiply hat(s)²: D·W² = d·hat(s)².
     #[inline(always)]
     fn d(&self) -> T {
         if self.huge {
+            // (1 − h·cot h)/|s|², split so that h·cot h (up to ~θ) cannot overflow first.
             let (sh, ch) = self.h.sin_cos();
-            return (T::ONE - self.h * ch / sh) / self.n2;
+            return T::ONE / self.n2 - (self.h / self.n2) * (ch / sh);
         }
         if self.t < switches::<T>().1 {
             let n = if is_f64::<T>() {
@@ -221,6 +223,17 @@ impl<T: Real> Geo<T> {
     }
 }
 
+/// `q·p`, but 0 when `p` is 0 and `q` infinite (an entry that overflows must not turn the
+/// exactly-zero entries of an axis-aligned w into NaN).
+#[inline(always)]
+fn times<T: Real>(q: T, p: T) -> T {
+    if q.is_finite() || p != T::ZERO {
+        q * p
+    } else {
+        T::ZERO
+    }
+}
+
 /// I + l·hat(x) + q·hat(y)², entrywise with hat(y)² = yyᵀ − |y|²I.
 ///
 /// The products are ordered so that negating `l` transposes the result bitwise.
@@ -230,11 +243,11 @@ fn assemble<T: Real>(l: T, x: &Vec3<T>, q: T, y: &Vec3<T>) -> Mat3<T> {
     let (y01, y02, y12) = (y[0] * y[1], y[0] * y[2], y[1] * y[2]);
     let (y00, y11, y22) = (y[0] * y[0], y[1] * y[1], y[2] * y[2]);
     let (lx0, lx1, lx2) = (l * x[0], l * x[1], l * x[2]);
-    let (q01, q02, q12) = (q * y01, q * y02, q * y12);
+    let (q01, q02, q12) = (times(q, y01), times(q, y02), times(q, y12));
     [
-        [one - q * (y11 + y22), q01 - lx2, q02 + lx1],
-        [q01 + lx2, one - q * (y00 + y22), q12 - lx0],
-        [q02 - lx1, q12 + lx0, one - q * (y00 + y11)],
+        [one - times(q, y11 + y22), q01 - lx2, q02 + lx1],
+        [q01 + lx2, one - times(q, y00 + y22), q12 - lx0],
+        [q02 - lx1, q12 + lx0, one - times(q, y00 + y11)],
     ]
 }
 
@@ -256,9 +269,9 @@ fn apply<T: Real>(l: T, x: &Vec3<T>, q: T, y: &Vec3<T>, v: &Vec3<T>) -> Vec3<T> 
     let yv = cross(y, v);
     let b = cross(y, &yv);
     [
-        v[0] + a[0] + q * b[0],
-        v[1] + a[1] + q * b[1],
-        v[2] + a[2] + q * b[2],
+        v[0] + a[0] + times(q, b[0]),
+        v[1] + a[1] + times(q, b[1]),
+        v[2] + a[2] + times(q, b[2]),
     ]
 }
 
@@ -573,6 +586,10 @@ mod tests {
         let j = left_jacobian(&[f32::MAX; 3]);
         assert!(j.iter().flatten().all(|x| x.is_finite()));
         // For huge θ, J_l → uuᵀ.
+        // Just below the scaling switch: θ³ must not overflow (it did once).
+        let j = left_jacobian(&[f64::BIG, 0.0, 0.0]);
+        assert_eq!(j[0][0], 1.0);
+        assert!(j[1][1].abs() < 1e-150);
         let j = left_jacobian(&[1e300f64, 0.0, 0.0]);
         assert_eq!(j[0][0], 1.0);
         assert!(j[1][1].abs() < 1e-299 && j[1][2].abs() < 1e-299);
@@ -584,6 +601,16 @@ mod tests {
         assert!(left_jacobian_apply(&[1.0f64, 0.0, 0.0], &[f64::NAN, 0.0, 0.0])
             .iter()
             .all(|x| x.is_nan()));
+    }
+
+    #[test]
+    fn overflowing_inverse_entries_are_inf_not_nan() {
+        // |h·cot h| > MAX here: the true entries (1,1), (2,2) overflow, the others are finite.
+        let k = left_jacobian_inv(&[1.7e308f64, 0.0, 0.0]);
+        assert_eq!(k[0][0], 1.0);
+        assert!(k[1][1].is_infinite() && k[2][2].is_infinite());
+        assert_eq!((k[0][1], k[1][0]), (0.0, 0.0));
+        assert!(k.iter().flatten().all(|x| !x.is_nan()));
     }
 
     #[test]
