@@ -84,7 +84,9 @@ class Truth:
             self.Jr = eye - b * big_w + c * w2
             self.Jl_inv = eye - big_w / 2 + d * w2
             self.Jr_inv = eye + big_w / 2 + d * w2
-            self.dR = [self.R * _hat([self.Jr[0, i], self.Jr[1, i], self.Jr[2, i]]) for i in range(3)]
+            self.dR = [
+                self.R * _hat([self.Jr[0, i], self.Jr[1, i], self.Jr[2, i]]) for i in range(3)
+            ]
             self.w = wm
 
 
@@ -116,7 +118,9 @@ def theta_conditioning(w: Sequence[float], eps: float) -> dict[str, float]:
     return out
 
 
-def entry_error(got: np.ndarray, want: Mat, eps: float, big: float = 1.7976931348623157e308) -> float:
+def entry_error(
+    got: np.ndarray, want: Mat, eps: float, big: float = 1.7976931348623157e308
+) -> float:
     """max over entries of |got − want| / max(1, |want|), in units of `eps`.
 
     This is the project's "entrywise" metric: absolute error for entries of size ≤ 1,

@@ -24,9 +24,9 @@ import math
 from collections.abc import Callable
 
 import numpy as np
-import oracle_jacobian as O
 import pytest
 
+import oracle_jacobian as O
 from expcoords import so3
 
 F64, F32 = np.float64, np.float32
@@ -227,7 +227,13 @@ def test_worst_errors_summary(capsys: pytest.CaptureFixture[str]) -> None:
 
 @pytest.mark.parametrize(
     "w",
-    [[0.3, -0.2, 0.5], [0.0, 0.0, 1e-6], [2.0, 1.0, -2.0], [math.pi - 1e-3, 0.0, 0.0], [4.0, 3.0, 1.0]],
+    [
+        [0.3, -0.2, 0.5],
+        [0.0, 0.0, 1e-6],
+        [2.0, 1.0, -2.0],
+        [math.pi - 1e-3, 0.0, 0.0],
+        [4.0, 3.0, 1.0],
+    ],
 )
 def test_oracle_self_check(w: list[float]) -> None:
     O.self_check(w)

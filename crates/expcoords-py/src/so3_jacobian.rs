@@ -93,7 +93,9 @@ fn binary_vector<'py, T: Float>(
         py,
         &packed,
         chunks_mut::<T, 3>(fresh_slice(&res)),
-        |p: &[T; 6]| Ok::<_, core::convert::Infallible>(f(&[p[0], p[1], p[2]], &[p[3], p[4], p[5]])),
+        |p: &[T; 6]| {
+            Ok::<_, core::convert::Infallible>(f(&[p[0], p[1], p[2]], &[p[3], p[4], p[5]]))
+        },
     )
     .map_err(|(_, e): (usize, core::convert::Infallible)| -> PyErr { match e {} })?;
     Ok(res.into_any())
@@ -319,13 +321,7 @@ fn left_jacobian_apply<'py>(
     w: &Bound<'py, PyAny>,
     v: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    dispatch_binary(
-        py,
-        w,
-        v,
-        so3::left_jacobian_apply,
-        so3::left_jacobian_apply,
-    )
+    dispatch_binary(py, w, v, so3::left_jacobian_apply, so3::left_jacobian_apply)
 }
 
 /// ``J_r(w) @ v`` without forming the matrix: ``v - B (w × v) + C (w × (w × v))``.

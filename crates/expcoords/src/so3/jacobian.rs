@@ -404,11 +404,7 @@ pub fn exp_derivative<T: Real>(w: &Vec3<T>) -> [Mat3<T>; 3] {
 }
 
 #[inline(always)]
-fn apply_checked<T: Real>(
-    w: &Vec3<T>,
-    v: &Vec3<T>,
-    f: impl FnOnce(&Geo<T>) -> Vec3<T>,
-) -> Vec3<T> {
+fn apply_checked<T: Real>(w: &Vec3<T>, v: &Vec3<T>, f: impl FnOnce(&Geo<T>) -> Vec3<T>) -> Vec3<T> {
     match Geo::new(w) {
         Some(g) if v.iter().all(|x| x.is_finite()) => f(&g),
         _ => [T::NAN; 3],
@@ -565,7 +561,12 @@ mod tests {
 
     #[test]
     fn huge_and_non_finite() {
-        for w in [[7.741e153f64; 3], [1e154; 3], [1e300, 0.0, 0.0], [f64::MAX; 3]] {
+        for w in [
+            [7.741e153f64; 3],
+            [1e154; 3],
+            [1e300, 0.0, 0.0],
+            [f64::MAX; 3],
+        ] {
             for m in [
                 left_jacobian(&w),
                 right_jacobian(&w),
@@ -595,12 +596,20 @@ mod tests {
         assert!(j[1][1].abs() < 1e-299 && j[1][2].abs() < 1e-299);
         for w in [[f64::NAN, 0.0, 0.0], [0.0, f64::INFINITY, 0.0]] {
             assert!(left_jacobian(&w).iter().flatten().all(|x| x.is_nan()));
-            assert!(exp_derivative(&w).iter().flatten().flatten().all(|x| x.is_nan()));
-            assert!(right_jacobian_apply(&w, &[1.0, 0.0, 0.0]).iter().all(|x| x.is_nan()));
+            assert!(exp_derivative(&w)
+                .iter()
+                .flatten()
+                .flatten()
+                .all(|x| x.is_nan()));
+            assert!(right_jacobian_apply(&w, &[1.0, 0.0, 0.0])
+                .iter()
+                .all(|x| x.is_nan()));
         }
-        assert!(left_jacobian_apply(&[1.0f64, 0.0, 0.0], &[f64::NAN, 0.0, 0.0])
-            .iter()
-            .all(|x| x.is_nan()));
+        assert!(
+            left_jacobian_apply(&[1.0f64, 0.0, 0.0], &[f64::NAN, 0.0, 0.0])
+                .iter()
+                .all(|x| x.is_nan())
+        );
     }
 
     #[test]
@@ -616,7 +625,12 @@ mod tests {
     #[test]
     fn near_the_pole_huge_but_finite() {
         let two_pi = 2.0 * std::f64::consts::PI;
-        for t in [two_pi, two_pi.next_up(), two_pi.next_down(), 4.0 * std::f64::consts::PI] {
+        for t in [
+            two_pi,
+            two_pi.next_up(),
+            two_pi.next_down(),
+            4.0 * std::f64::consts::PI,
+        ] {
             let k = left_jacobian_inv(&[0.0, t, 0.0]);
             assert!(k.iter().flatten().all(|x| x.is_finite()));
             assert!(k[0][0].abs() > 1e14, "{t}: {k:?}");
@@ -629,7 +643,12 @@ mod tests {
     #[test]
     #[allow(clippy::needless_range_loop)]
     fn jacobian_times_inverse_and_apply_agree() {
-        for w in [[0.1f64, -0.2, 0.3], [1.0, 2.0, -0.5], [3.0, 0.1, 0.0], [5.0, 1.0, 1.0]] {
+        for w in [
+            [0.1f64, -0.2, 0.3],
+            [1.0, 2.0, -0.5],
+            [3.0, 0.1, 0.0],
+            [5.0, 1.0, 1.0],
+        ] {
             let (j, k) = (left_jacobian(&w), left_jacobian_inv(&w));
             for a in 0..3 {
                 for b in 0..3 {
@@ -640,7 +659,10 @@ mod tests {
             }
             let v = [0.7, -1.1, 0.3];
             for (m, f) in [
-                (left_jacobian(&w), left_jacobian_apply::<f64> as fn(&_, &_) -> _),
+                (
+                    left_jacobian(&w),
+                    left_jacobian_apply::<f64> as fn(&_, &_) -> _,
+                ),
                 (right_jacobian(&w), right_jacobian_apply),
                 (left_jacobian_inv(&w), left_jacobian_inv_apply),
                 (right_jacobian_inv(&w), right_jacobian_inv_apply),

@@ -26,9 +26,8 @@ pub use error::{Error, Invalid};
 pub use exp::exp;
 pub use hat::{hat, skew_defect, vee, vee_checked};
 pub use jacobian::{
-    exp_derivative, left_jacobian, left_jacobian_apply, left_jacobian_inv,
-    left_jacobian_inv_apply, right_jacobian, right_jacobian_apply, right_jacobian_inv,
-    right_jacobian_inv_apply,
+    exp_derivative, left_jacobian, left_jacobian_apply, left_jacobian_inv, left_jacobian_inv_apply,
+    right_jacobian, right_jacobian_apply, right_jacobian_inv, right_jacobian_inv_apply,
 };
 pub use log::log;
 pub use polar::nearest_rotation;
