@@ -128,8 +128,9 @@ fn dispatch_binary<'py>(
 /// in θ² below θ = 1, closed form above); huge |w| uses an exactly scaled vector so W² cannot
 /// overflow. ``J_l = exp(w) @ J_r``, ``J_l(w) == J_r(w).T == J_r(-w)`` bitwise.
 ///
-/// Accuracy: <= 2 eps entrywise, |error| / max(1, |entry|) (float64), <= 4 eps32 (float32),
-/// for every finite w, which always gives a finite matrix; NaN/Inf gives NaN for that element.
+/// Accuracy (|error| / max(1, |entry|) vs a 50-digit oracle): measured <= 2.1 eps (float64),
+/// <= 1.8 eps32 (float32) for every finite w, which always gives a finite matrix; NaN/Inf
+/// gives NaN for that element.
 ///
 /// Parameters
 /// ----------
@@ -191,8 +192,9 @@ fn right_jacobian<'py>(py: Python<'py>, w: &Bound<'py, PyAny>) -> PyResult<Bound
 /// Poles at θ = 2πk, k >= 1, where exp is not locally invertible: 2πk is not a float, so the
 /// nearest inputs give huge finite entries (about 1e16 in float64, 1e7 in float32); an entry
 /// is inf (or NaN where inf meets a zero component) only if sin(θ/2) rounds to 0. Nothing
-/// raises. Accuracy: <= 2 eps entrywise, |error| / max(1, |entry|), away from the poles
-/// (float32 <= 4 eps32); near a pole the rounding of θ = |w| is amplified by θ/|θ - 2πk|.
+/// raises. Accuracy (|error| / max(1, |entry|)): <= 1.2 eps (float32 <= 1 eps32) for θ <= π;
+/// beyond, the rounding of θ = |w| is amplified by the conditioning (θ/|θ - 2πk| near a
+/// pole, about θ for large θ) and dominates.
 ///
 /// Parameters
 /// ----------
@@ -244,8 +246,9 @@ fn right_jacobian_inv<'py>(py: Python<'py>, w: &Bound<'py, PyAny>) -> PyResult<B
 
 /// Derivative of exp: ``D[..., i, :, :] = dR/dw_i = R @ hat(J_r(w)[:, i])``, R = exp(w).
 ///
-/// Accuracy: <= 2 eps entrywise, |error| / max(1, |entry|) (float64), <= 4 eps32 (float32),
-/// for θ <= 10; beyond, the rounding of θ itself (θ·eps/2) is the conditioning, as for `exp`.
+/// Accuracy (|error| / max(1, |entry|)): measured <= 4 eps (float64), <= 3.4 eps32
+/// (float32) for θ <= 2π, mostly the rounding of θ = |w| and the error of `exp`; beyond
+/// θ ≈ 10 the rounding of θ itself (θ·eps/2) is the conditioning, as for `exp`.
 ///
 /// Parameters
 /// ----------

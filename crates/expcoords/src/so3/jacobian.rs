@@ -285,8 +285,9 @@ fn nan_mat<T: Real>() -> Mat3<T> {
 ///
 /// B = ½(sin(θ/2)/(θ/2))², C = (θ − sin θ)/θ³, computed as in the [module docs](self) (series
 /// below θ = 1 for C, scaled vectors for huge θ). J_l = R·J_r, J_l(w) = J_r(w)ᵀ = J_r(−w)
-/// (bitwise), J_l(0) = I bitwise. Accuracy: ≤ 2 eps entrywise (|error|/max(1, |entry|)),
-/// ≤ 4 eps32 for f32, at every θ; finite for every finite w; non-finite w gives NaN.
+/// (bitwise), J_l(0) = I bitwise. Accuracy (|error|/max(1, |entry|), vs a 50-digit oracle):
+/// measured ≤ 2.1 eps (f64) and ≤ 1.8 eps32 (f32) at every θ, of which up to ~1.2 eps is the
+/// rounding of θ = |w| itself; finite for every finite w; non-finite w gives NaN.
 ///
 /// ```
 /// use expcoords::so3::left_jacobian;
@@ -330,8 +331,9 @@ pub fn right_jacobian<T: Real>(w: &Vec3<T>) -> Mat3<T> {
 /// D = (1 − (θ/2)cot(θ/2))/θ² by its Bernoulli series 1/12 + θ²/720 + θ⁴/30240 + … below θ = 2,
 /// then 1/θ² − 1/(2θ·tan(θ/2)) (never (1 + cos θ)/sin θ). Poles at θ = 2πk, k ≥ 1: huge
 /// finite entries next to them, ±∞ only if sin(θ/2) rounds to 0 (see the [module docs](self)).
-/// Accuracy: ≤ 2 eps entrywise (|error|/max(1, |entry|)) away from the poles, ≤ 4 eps32; near a
-/// pole the rounding of θ = |w| is amplified by the conditioning θ/|θ − 2πk|.
+/// Accuracy (|error|/max(1, |entry|)): ≤ 1.2 eps (f64), ≤ 1 eps32 (f32) for θ ≤ π; beyond, the
+/// rounding of θ = |w| is amplified by the conditioning (≈ θ/|θ − 2πk| near a pole, ≈ θ for
+/// large θ) and dominates; the rest stays ≤ 0.3 eps.
 ///
 /// ```
 /// use expcoords::so3::{left_jacobian, left_jacobian_inv};
@@ -372,9 +374,10 @@ pub fn right_jacobian_inv<T: Real>(w: &Vec3<T>) -> Mat3<T> {
 /// (Solà et al. eq. 143 applied to the coordinate directions; MLS §2.2).
 ///
 /// R from [`exp`] and J_r from [`right_jacobian`]; each entry is a two-term dot product of
-/// a row of R and a column of J_r. Accuracy: ≤ 2 eps entrywise for f64 (|error|/max(1, |entry|)),
-/// ≤ 4 eps32 for f32, up to θ = 10; beyond, the rounding of θ itself (≈ θ·eps/2) is the
-/// conditioning of R, as for [`exp`]. Non-finite w gives NaN.
+/// a row of R and a column of J_r. Accuracy (|error|/max(1, |entry|)): measured ≤ 4 eps (f64)
+/// and ≤ 3.4 eps32 (f32) up to θ = 2π, most of it the rounding of θ = |w| and the error of
+/// [`exp`] (≤ 0.8 eps beyond 2× the θ-conditioning); beyond θ ≈ 10 the rounding of θ
+/// (≈ θ·eps/2) is the conditioning of R, as for [`exp`]. Non-finite w gives NaN.
 ///
 /// ```
 /// use expcoords::so3::{exp_derivative, hat};
