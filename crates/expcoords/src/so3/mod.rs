@@ -15,6 +15,7 @@ mod check;
 mod error;
 mod exp;
 mod hat;
+mod jacobian;
 mod kernels;
 mod log;
 mod norm;
@@ -29,6 +30,10 @@ pub use check::{Diagnostics, diagnostics, is_rotation, log_checked};
 pub use error::{Error, Invalid};
 pub use exp::exp;
 pub use hat::{hat, skew_defect, vee, vee_checked};
+pub use jacobian::{
+    exp_derivative, left_jacobian, left_jacobian_apply, left_jacobian_inv, left_jacobian_inv_apply,
+    right_jacobian, right_jacobian_apply, right_jacobian_inv, right_jacobian_inv_apply,
+};
 pub use log::log;
 pub use polar::nearest_rotation;
 
