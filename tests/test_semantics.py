@@ -1,0 +1,1575 @@
+"""numpy semantics of expcoords.so3: dtypes, memory layouts, shapes, errors, bad input, out=.
+
+Every public function of so3 has a row in CASES (functions with modes, e.g. log's ``check``, get
+one row per mode); ``test_every_public_function_is_in_the_table`` fails as soon as ``so3.__all__``
+grows a function the table does not know, so no function escapes these tests.
+
+Conventions: results are compared *bitwise* (same dtype, shape and bytes) with the result of the
+same call on a C-contiguous, native-endian copy of the same values. All warnings are errors here.
+Calls that may reach an SVD with non-finite input run in a subprocess under a timeout (scipy's
+``Rotation.from_matrix(diag(inf, 1, 1))`` hangs; this library must not).
+"""
+
+from __future__ import annotations
+
+import inspect
+import math
+import subprocess
+import sys
+import textwrap
+import threading
+import zlib
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from expcoords import so3
+
+pytestmark = pytest.mark.filterwarnings("error")
+
+EPS = float(np.finfo(np.float64).eps)
+EPS32 = float(np.finfo(np.float32).eps)
+PI = math.pi
+HERE = Path(__file__).resolve().parent
+
+# ============================================================================================
+# input pools (pure numpy, independent of the library)
+
+_VEC_SPECIALS64 = [
+    (0.0, 0.0, 0.0),
+    (0.1, -0.2, 0.3),
+    (1e-9, -2e-9, 3e-9),
+    (5e-324, 0.0, 0.0),
+    (1e-300, 0.0, 1e-300),
+    (PI, 0.0, 0.0),
+    (0.0, 0.0, -PI),
+    ((PI - 1e-9) / 3, 2 * (PI - 1e-9) / 3, -2 * (PI - 1e-9) / 3),  # |w| = π − 1e-9
+    (2 * PI - 1e-6, 0.0, 0.0),
+    (0.0, 4 * PI, 0.0),
+    (1e8, -2e8, 3e8),
+    (7.741e153, 7.741e153, 7.741e153),
+    (1e154, 1e154, 1e154),
+    (1e300, 0.0, -1e300),
+]
+_VEC_SPECIALS32 = [v for v in _VEC_SPECIALS64 if max(abs(x) for x in v) < 1e38] + [
+    (1e-45, 0.0, 0.0),
+    (1e-30, 1e-38, 0.0),
+    (float(np.float32(PI)), 0.0, 0.0),
+]
+
+
+def _cycle_fill(specials: np.ndarray, random: np.ndarray, batch: tuple[int, ...]) -> np.ndarray:
+    n = math.prod(batch)
+    pool = np.concatenate([specials, random])
+    idx = np.arange(n) % pool.shape[0]
+    return pool[idx].reshape(batch + pool.shape[1:])
+
+
+def vectors(rng: np.random.Generator, batch: tuple[int, ...], dtype: Any = np.float64):
+    specials = np.array(_VEC_SPECIALS32 if dtype == np.float32 else _VEC_SPECIALS64)
+    random = rng.normal(size=(16, 3)) * rng.uniform(0.0, 4.0, size=(16, 1))
+    return _cycle_fill(specials, random, batch).astype(dtype)
+
+
+def rodrigues(w: np.ndarray) -> np.ndarray:
+    """Reference exp (half-angle Rodrigues) for building valid rotation inputs."""
+    w = np.asarray(w, dtype=np.float64)
+    theta = np.linalg.norm(w, axis=-1)[..., None, None]
+    W = np.zeros((*w.shape[:-1], 3, 3))
+    W[..., 0, 1], W[..., 0, 2], W[..., 1, 2] = -w[..., 2], w[..., 1], -w[..., 0]
+    W[..., 1, 0], W[..., 2, 0], W[..., 2, 1] = w[..., 2], -w[..., 1], w[..., 0]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        a = np.where(theta > 0, np.sin(theta) / theta, 1.0)
+        h = theta / 2
+        b = np.where(theta > 0, 0.5 * (np.sin(h) / h) ** 2, 0.5)
+    return np.eye(3) + a * W + b * (W @ W)
+
+
+_ROT_EXACT = [
+    np.eye(3),
+    np.diag([1.0, -1.0, -1.0]),
+    np.diag([-1.0, -1.0, 1.0]),
+    np.array([[0.0, 0, 1], [1, 0, 0], [0, 1, 0]]),
+    np.array([[0.0, 1, 0], [1, 0, 0], [0, 0, -1]]),
+]
+
+
+def rotations(rng: np.random.Generator, batch: tuple[int, ...], dtype: Any = np.float64):
+    special_w = np.array(
+        [
+            (1e-9, -2e-9, 3e-9),
+            (1e-300, 0.0, 0.0),
+            (PI - 1e-9, 0.0, 0.0),
+            (0.0, PI - 1e-12, 0.0),
+            (2.0, -1.0, 2.0),
+        ]
+    )
+    specials = np.concatenate([np.array(_ROT_EXACT), rodrigues(special_w)])
+    random = rodrigues(rng.normal(size=(16, 3)) * rng.uniform(0.0, 3.0, size=(16, 1)))
+    return _cycle_fill(specials, random, batch).astype(dtype)
+
+
+BAD_MATRICES = {
+    "reflection": np.diag([-1.0, 1.0, 1.0]),
+    "zeros": np.zeros((3, 3)),
+    "2I": 2.0 * np.eye(3),
+    "rank1": np.outer([1.0, 2.0, 2.0], [2.0, 1.0, 2.0]) / 9.0,
+    "shear": np.array([[1.0, 1.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]),
+    "minus_rotation": -rodrigues(np.array([0.3, -0.2, 0.1])),
+}
+
+
+def matrices(rng: np.random.Generator, batch: tuple[int, ...], dtype: Any = np.float64):
+    """General matrices: rotations, slightly perturbed rotations, garbage, the bad ones."""
+    rots = rotations(rng, (6,))
+    perturbed = rots + 1e-7 * rng.normal(size=rots.shape)
+    specials = np.concatenate([rots[:3], perturbed[3:], np.array(list(BAD_MATRICES.values()))])
+    random = rng.normal(size=(8, 3, 3))
+    return _cycle_fill(specials, random, batch).astype(dtype)
+
+
+def skews(rng: np.random.Generator, batch: tuple[int, ...], dtype: Any = np.float64):
+    w = vectors(rng, batch, dtype)
+    S = np.zeros((*batch, 3, 3), dtype=dtype)
+    S[..., 0, 1], S[..., 0, 2], S[..., 1, 2] = -w[..., 2], w[..., 1], -w[..., 0]
+    S[..., 1, 0], S[..., 2, 0], S[..., 2, 1] = w[..., 2], -w[..., 1], w[..., 0]
+    return S
+
+
+def axes_and_angles(rng: np.random.Generator, batch: tuple[int, ...], dtype: Any = np.float64):
+    special_axes = np.array(
+        [(1.0, 0, 0), (0, -2.0, 0), (1e-300, 0, 1), (3.0, 4.0, 12.0), (1e300, 1e300, 0)]
+    )
+    if dtype == np.float32:
+        special_axes = special_axes[:4]
+    axis = _cycle_fill(special_axes, rng.normal(size=(8, 3)), batch)
+    ang_specials = np.array([0.0, 1e-300, 0.5, PI, -PI, 2 * PI - 1e-6, 1e8, -3.0])
+    angle = _cycle_fill(ang_specials, rng.uniform(-7, 7, size=8), batch)
+    return axis.astype(dtype), angle.astype(dtype)
+
+
+# integer / bool inputs (valid for the function) ----------------------------------------------
+
+_SIGNED_PERMS = [
+    m
+    for p in [(0, 1, 2), (1, 2, 0), (2, 0, 1), (0, 2, 1), (2, 1, 0), (1, 0, 2)]
+    for s in np.ndindex(2, 2, 2)
+    if round(np.linalg.det(m := np.eye(3)[list(p)] * (1 - 2 * np.array(s))[:, None])) == 1
+]
+
+
+def int_vectors(rng, batch, dtype):
+    return (rng.integers(-3, 4, size=(*batch, 3)).astype(dtype),)
+
+
+def int_skews(rng, batch, dtype):
+    w = rng.integers(-3, 4, size=(*batch, 3))
+    S = np.zeros((*batch, 3, 3), dtype=np.int64)
+    S[..., 0, 1], S[..., 0, 2], S[..., 1, 2] = -w[..., 2], w[..., 1], -w[..., 0]
+    S[..., 1, 0], S[..., 2, 0], S[..., 2, 1] = w[..., 2], -w[..., 1], w[..., 0]
+    return (S.astype(dtype),)
+
+
+def int_rotations(rng, batch, dtype):
+    perms = np.array(_SIGNED_PERMS)
+    idx = rng.integers(0, len(perms), size=batch)
+    return (perms[idx].astype(dtype),)
+
+
+def int_matrices(rng, batch, dtype):
+    return (rng.integers(-3, 4, size=(*batch, 3, 3)).astype(dtype),)
+
+
+def int_axes_angles(rng, batch, dtype):
+    axis = rng.integers(1, 4, size=(*batch, 3)) * rng.choice([-1, 1], size=(*batch, 3))
+    angle = rng.integers(-6, 7, size=batch)
+    return axis.astype(dtype), angle.astype(dtype)
+
+
+def bool_vectors(rng, batch):
+    return (rng.integers(0, 2, size=(*batch, 3)).astype(bool),)
+
+
+def bool_skews(rng, batch):
+    return (np.zeros((*batch, 3, 3), dtype=bool),)
+
+
+def bool_rotations(rng, batch):
+    return (np.broadcast_to(np.eye(3, dtype=bool), (*batch, 3, 3)).copy(),)
+
+
+def bool_matrices(rng, batch):
+    return (rng.integers(0, 2, size=(*batch, 3, 3)).astype(bool),)
+
+
+def bool_axes_angles(rng, batch):
+    axis = rng.integers(0, 2, size=(*batch, 3)).astype(bool)
+    axis[..., 1] = True  # never the zero axis
+    return axis, rng.integers(0, 2, size=batch).astype(bool)
+
+
+def rotations_and_k(rng, batch, dtype=np.float64):
+    return rotations(rng, batch, dtype), rng.integers(-3, 4, size=batch)
+
+
+def int_rotations_and_k(rng, batch, dtype):
+    return int_rotations(rng, batch, dtype)[0], rng.integers(-3, 4, size=batch).astype(dtype)
+
+
+def bool_rotations_and_k(rng, batch):
+    return bool_rotations(rng, batch)[0], rng.integers(0, 2, size=batch).astype(bool)
+
+
+def rotations_and_refs(rng, batch, dtype=np.float64):
+    return rotations(rng, batch, dtype), vectors(rng, batch, dtype)
+
+
+def int_rotations_and_refs(rng, batch, dtype):
+    return int_rotations(rng, batch, dtype)[0], int_vectors(rng, batch, dtype)[0]
+
+
+def bool_rotations_and_refs(rng, batch):
+    return bool_rotations(rng, batch)[0], bool_vectors(rng, batch)[0]
+
+
+SEQ = 5  # unwrap's rows treat a whole sequence of SEQ vectors as one element
+
+
+def sequences(rng, batch, dtype=np.float64):
+    return vectors(rng, (*batch, SEQ), dtype)
+
+
+def int_sequences(rng, batch, dtype):
+    return int_vectors(rng, (*batch, SEQ), dtype)
+
+
+def bool_sequences(rng, batch):
+    return bool_vectors(rng, (*batch, SEQ))
+
+
+def _safe_norm(w: np.ndarray) -> np.ndarray:
+    return np.hypot(np.hypot(w[..., 0], w[..., 1]), w[..., 2])
+
+
+def vector_pairs(rng, batch, dtype=np.float64):
+    """(w1, w2): every other pair is an equivalent pair w2 = −(2π − θ)·u, the rest unrelated."""
+    w1 = vectors(rng, batch, dtype).astype(np.float64)
+    m = np.max(np.abs(w1), axis=-1, keepdims=True)
+    scaled = w1 / np.where(m > 0, m, 1.0)
+    n = _safe_norm(scaled)[..., None]
+    u = np.where(m > 0, scaled / np.where(n > 0, n, 1.0), [1.0, 0.0, 0.0])
+    w2_equiv = (_safe_norm(w1)[..., None] - 2 * PI) * u
+    other = vectors(rng, (*batch, 2), dtype).astype(np.float64)[..., 1, :]
+    even = np.arange(math.prod(batch)).reshape(batch) % 2 == 0
+    w2 = np.where(even[..., None], w2_equiv, other)
+    return w1.astype(dtype), w2.astype(dtype)
+
+
+def int_vector_pairs(rng, batch, dtype):
+    return int_vectors(rng, batch, dtype)[0], int_vectors(rng, batch, dtype)[0]
+
+
+def bool_vector_pairs(rng, batch):
+    return bool_vectors(rng, batch)[0], bool_vectors(rng, batch)[0]
+
+
+# ============================================================================================
+# the table
+
+
+@dataclass(frozen=True)
+class Case:
+    id: str
+    name: str
+    args: tuple[str, ...]  # argument names, as the error messages must spell them
+    cores: tuple[tuple[int, ...], ...]  # core (trailing) shape of each argument
+    outs: tuple[tuple[tuple[int, ...], str], ...]  # (core shape, 'f' float | 'b' bool)
+    make: Callable[..., Any]  # (rng, batch, dtype) -> float inputs
+    make_int: Callable[..., tuple[np.ndarray, ...]]
+    make_bool: Callable[..., tuple[np.ndarray, ...]]
+    nonfinite: str  # what a NaN/Inf element gives: "nan" | "nonfinite" | "false"
+    kwargs: tuple[tuple[str, Any], ...] = ()
+    svd: bool = False  # may reach an SVD: non-finite checks run in a subprocess
+    int_args: tuple[int, ...] = ()  # arguments that are integers (log_branch's k)
+
+    @property
+    def fn(self) -> Callable[..., Any]:
+        return getattr(so3, self.name)
+
+    def inputs(self, rng, batch, dtype=np.float64) -> tuple[np.ndarray, ...]:
+        x = self.make(rng, batch, dtype)
+        return x if isinstance(x, tuple) else (x,)
+
+    def float_args(self) -> list[int]:
+        return [i for i in range(len(self.args)) if i not in self.int_args]
+
+    def cast(self, x: tuple[np.ndarray, ...], dtype: Any) -> tuple[np.ndarray, ...]:
+        """Cast the floating arguments (not the integer ones) to dtype."""
+        return tuple(a if i in self.int_args else a.astype(dtype) for i, a in enumerate(x))
+
+    def __call__(self, *args: Any, **kw: Any) -> tuple[Any, ...]:
+        r = self.fn(*args, **dict(self.kwargs), **kw)
+        return r if isinstance(r, tuple) else (r,)
+
+
+V, M, A = (3,), (3, 3), ()
+CASES = [
+    Case("hat", "hat", ("w",), (V,), ((M, "f"),), vectors, int_vectors, bool_vectors, "nonfinite"),
+    Case("vee", "vee", ("S",), (M,), ((V, "f"),), skews, int_skews, bool_skews, "nonfinite"),
+    Case(
+        "vee[check=False]",
+        "vee",
+        ("S",),
+        (M,),
+        ((V, "f"),),
+        matrices,
+        int_matrices,
+        bool_matrices,
+        "nonfinite",
+        kwargs=(("check", False),),
+    ),
+    Case("exp", "exp", ("w",), (V,), ((M, "f"),), vectors, int_vectors, bool_vectors, "nan"),
+    Case("log", "log", ("R",), (M,), ((V, "f"),), rotations, int_rotations, bool_rotations, "nan"),
+    Case(
+        "log[none]",
+        "log",
+        ("R",),
+        (M,),
+        ((V, "f"),),
+        matrices,
+        int_matrices,
+        bool_matrices,
+        "nan",
+        kwargs=(("check", "none"),),
+    ),
+    Case(
+        "log[project]",
+        "log",
+        ("R",),
+        (M,),
+        ((V, "f"),),
+        matrices,
+        int_matrices,
+        bool_matrices,
+        "nan",
+        kwargs=(("check", "project"),),
+        svd=True,
+    ),
+    Case(
+        "axis_angle",
+        "axis_angle",
+        ("R",),
+        (M,),
+        ((V, "f"), (A, "f")),
+        rotations,
+        int_rotations,
+        bool_rotations,
+        "nan",
+    ),
+    Case(
+        "axis_angle[project]",
+        "axis_angle",
+        ("R",),
+        (M,),
+        ((V, "f"), (A, "f")),
+        matrices,
+        int_matrices,
+        bool_matrices,
+        "nan",
+        kwargs=(("check", "project"),),
+        svd=True,
+    ),
+    Case(
+        "from_axis_angle",
+        "from_axis_angle",
+        ("axis", "angle"),
+        (V, A),
+        ((M, "f"),),
+        axes_and_angles,
+        int_axes_angles,
+        bool_axes_angles,
+        "nan",
+    ),
+    Case(
+        "is_rotation",
+        "is_rotation",
+        ("R",),
+        (M,),
+        ((A, "b"),),
+        matrices,
+        int_matrices,
+        bool_matrices,
+        "false",
+    ),
+    Case(
+        "diagnostics",
+        "diagnostics",
+        ("R",),
+        (M,),
+        ((A, "f"), (A, "f")),
+        matrices,
+        int_matrices,
+        bool_matrices,
+        "nonfinite",
+    ),
+    Case(
+        "nearest_rotation",
+        "nearest_rotation",
+        ("R",),
+        (M,),
+        ((M, "f"),),
+        matrices,
+        int_matrices,
+        bool_matrices,
+        "nan",
+        svd=True,
+    ),
+]
+CASES += [
+    Case(
+        "log_branch",
+        "log_branch",
+        ("R", "k"),
+        (M, A),
+        ((V, "f"),),
+        rotations_and_k,
+        int_rotations_and_k,
+        bool_rotations_and_k,
+        "nan",
+        int_args=(1,),
+    ),
+    Case(
+        "log_near",
+        "log_near",
+        ("R", "reference"),
+        (M, V),
+        ((V, "f"),),
+        rotations_and_refs,
+        int_rotations_and_refs,
+        bool_rotations_and_refs,
+        "nan",
+    ),
+    Case(
+        "unwrap",
+        "unwrap",
+        ("w",),
+        ((SEQ, 3),),
+        (((SEQ, 3), "f"),),
+        sequences,
+        int_sequences,
+        bool_sequences,
+        "nonfinite",
+    ),
+    Case(
+        "equivalent",
+        "equivalent",
+        ("w1", "w2"),
+        (V, V),
+        ((A, "b"),),
+        vector_pairs,
+        int_vector_pairs,
+        bool_vector_pairs,
+        "false",
+    ),
+]
+CASES += [
+    Case(name, name, ("w",), (V,), ((M, "f"),), vectors, int_vectors, bool_vectors, "nan")
+    for name in ("left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv")
+]
+CASES += [
+    Case(
+        "exp_derivative",
+        "exp_derivative",
+        ("w",),
+        (V,),
+        (((3, 3, 3), "f"),),
+        vectors,
+        int_vectors,
+        bool_vectors,
+        "nan",
+    )
+]
+CASES += [
+    Case(
+        name,
+        name,
+        ("w", "v"),
+        (V, V),
+        ((V, "f"),),
+        vector_pairs,
+        int_vector_pairs,
+        bool_vector_pairs,
+        "nan",
+    )
+    for name in (
+        "left_jacobian_apply",
+        "right_jacobian_apply",
+        "left_jacobian_inv_apply",
+        "right_jacobian_inv_apply",
+    )
+]
+CASE_BY_ID = {c.id: c for c in CASES}
+IN_PROCESS_CASES = [c for c in CASES if not c.svd]
+SPEC_FUNCTIONS = {
+    "hat",
+    "vee",
+    "exp",
+    "log",
+    "axis_angle",
+    "from_axis_angle",
+    "is_rotation",
+    "diagnostics",
+    "nearest_rotation",
+}
+
+cases = pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
+
+
+def args_of(kind: str) -> list[tuple[Case, int]]:
+    """(case, argument index) pairs whose argument has the given core: 'vec' / 'mat' / 'any'."""
+    want = {"vec": [V], "mat": [M], "array": [V, M]}.get(kind)
+    return [(c, i) for c in CASES for i, core in enumerate(c.cores) if want is None or core in want]
+
+
+def case_arg_ids(p: tuple[Case, int]) -> str:
+    return f"{p[0].id}:{p[0].args[p[1]]}"
+
+
+# ============================================================================================
+# helpers
+
+
+def native_c(x: np.ndarray) -> np.ndarray:
+    """A C-contiguous, aligned, writeable, native-endian copy with the same values."""
+    return np.array(x, dtype=x.dtype.newbyteorder("="), order="C", copy=True)
+
+
+def assert_same(got: Any, ref: Any, what: str = "") -> None:
+    """Bitwise identity: same python type (ndarray vs numpy scalar), dtype, shape and bytes."""
+    assert type(got) is type(ref), f"{what}: type {type(got)} != {type(ref)}"
+    g, r = np.asarray(got), np.asarray(ref)
+    assert g.dtype == r.dtype, f"{what}: dtype {g.dtype} != {r.dtype}"
+    assert g.shape == r.shape, f"{what}: shape {g.shape} != {r.shape}"
+    if g.tobytes() != r.tobytes():
+        np.testing.assert_array_equal(g, r, err_msg=what)
+        raise AssertionError(f"{what}: equal values but different bits (signed zero / NaN)")
+
+
+def assert_same_outputs(got: tuple, ref: tuple, what: str = "") -> None:
+    assert len(got) == len(ref), what
+    for k, (g, r) in enumerate(zip(got, ref, strict=True)):
+        assert_same(g, r, f"{what} output {k}")
+
+
+def unaligned_copy(x: np.ndarray) -> np.ndarray:
+    buf = np.zeros(x.nbytes + 1, dtype=np.uint8)
+    y = buf[1:].view(x.dtype).reshape(x.shape)
+    y[...] = x
+    return y
+
+
+def layout_variants(x: np.ndarray) -> Iterator[tuple[str, np.ndarray]]:
+    """Arrays holding the same values as x (or, for 'broadcast', values derived from x) in
+    every memory layout numpy can produce."""
+    yield "C", np.ascontiguousarray(x)
+    yield "F", np.asfortranarray(x)
+    if x.ndim:
+        big = np.zeros((2 * x.shape[0], *x.shape[1:]), dtype=x.dtype)
+        big[::2] = x
+        yield "strided[::2]", big[::2]
+        yield "negative[::-1]", np.ascontiguousarray(x[::-1])[::-1]
+        yield "inner-negative[...,::-1]", np.ascontiguousarray(x[..., ::-1])[..., ::-1]
+        if x.ndim >= 2:
+            t = np.ascontiguousarray(np.swapaxes(x, -1, -2))
+            yield "transposed-view", np.swapaxes(t, -1, -2)
+        yield "fully-transposed-view", np.ascontiguousarray(x.T).T
+        yield "broadcast(stride 0)", np.broadcast_to(x[:1], x.shape)
+    ro = x.copy()
+    ro.flags.writeable = False
+    yield "read-only", ro
+    yield "big-endian", x.astype(x.dtype.newbyteorder(">"))
+    u = unaligned_copy(x)
+    if not u.flags.aligned:
+        yield "unaligned", u
+
+
+def rng_for(*key: object) -> np.random.Generator:
+    """A generator seeded from the test's key (stable across processes, unlike hash())."""
+    return np.random.default_rng(zlib.crc32(repr(("expcoords-semantics", *key)).encode()))
+
+
+# ============================================================================================
+# the table covers the module
+
+
+def test_every_public_function_is_in_the_table():
+    public = set(so3.__all__)
+    missing = public - {c.name for c in CASES}
+    assert not missing, f"so3.__all__ has functions no semantics test covers: {sorted(missing)}"
+    assert SPEC_FUNCTIONS <= public, f"spec functions not exported: {SPEC_FUNCTIONS - public}"
+    for name in public:
+        assert callable(getattr(so3, name)), name
+
+
+def test_argument_names_match_the_spec():
+    """Error messages name arguments; the same names must work as keywords."""
+    rng = rng_for("kw")
+    w = vectors(rng, (2,))
+    R = rotations(rng, (2,))
+    assert_same(so3.hat(w=w), so3.hat(w))
+    assert_same(so3.exp(w=w), so3.exp(w))
+    assert_same(so3.vee(S=so3.hat(w)), so3.vee(so3.hat(w)))
+    assert_same(so3.log(R=R, check="raise"), so3.log(R))
+    assert_same_outputs(so3.axis_angle(R=R, check="raise"), so3.axis_angle(R))
+    assert_same(so3.is_rotation(R=R, tol=None), so3.is_rotation(R))
+    assert_same_outputs(so3.diagnostics(R=R), so3.diagnostics(R))
+    assert_same(so3.nearest_rotation(R=R), so3.nearest_rotation(R))
+    ax, an = axes_and_angles(rng, (2,))
+    assert_same(so3.from_axis_angle(axis=ax, angle=an), so3.from_axis_angle(ax, an))
+    k = np.array([1, -2])
+    assert_same(so3.log_branch(R=R, k=k, check="raise"), so3.log_branch(R, k))
+    assert_same(so3.log_near(R=R, reference=w, check="raise"), so3.log_near(R, w))
+    seq = vectors(rng, (2, 5))
+    assert_same(so3.unwrap(w=seq, axis=-2), so3.unwrap(seq))
+    assert_same(so3.equivalent(w1=w, w2=-w, tol=None), so3.equivalent(w, -w))
+
+
+# ============================================================================================
+# memory layouts: bitwise equal to the contiguous native result
+
+
+@pytest.mark.parametrize("batch", [(7,), (2, 3)], ids=str)
+@pytest.mark.parametrize("dtype", [np.float64, np.float32], ids=["f64", "f32"])
+@cases
+def test_layouts_give_bitwise_identical_results(case, dtype, batch):
+    rng = rng_for(case.id, dtype, batch)
+    base = case.inputs(rng, batch, dtype)
+    for i, name in enumerate(case.args):
+        for label, variant in layout_variants(base[i]):
+            args = list(base)
+            args[i] = variant
+            before = variant.copy()
+            got = case(*args)
+            ref_args = list(base)
+            ref_args[i] = native_c(variant)
+            ref = case(*ref_args)
+            assert_same_outputs(got, ref, f"{case.id}({name}: {label}, {np.dtype(dtype)})")
+            np.testing.assert_array_equal(variant, before, err_msg=f"{label} input mutated")
+
+
+@cases
+def test_fortran_order_is_not_read_as_c_order(case):
+    """The rust-numpy pitfall: an F-ordered buffer read as if C-ordered. Use a batch whose
+    F-order bytes, read as C, give a *different valid* input, and compare with the truth."""
+    rng = rng_for("F", case.id)
+    base = case.inputs(rng, (3, 4))
+    for i in range(len(base)):
+        f = np.asfortranarray(base[i])
+        assert not f.flags.c_contiguous
+        args = list(base)
+        args[i] = f
+        got = case(*args)
+        ref = case(*base)
+        assert_same_outputs(got, ref, f"{case.id} F-order {case.args[i]}")
+
+
+@cases
+def test_inputs_are_never_mutated_and_results_are_fresh(case):
+    rng = rng_for("mut", case.id)
+    base = case.inputs(rng, (5,))
+    copies = [b.copy() for b in base]
+    got = case(*base)
+    for b, c in zip(base, copies, strict=True):
+        assert_same(b, c, f"{case.id} mutated its input")
+    for g in got:
+        if isinstance(g, np.ndarray):
+            for b in base:
+                assert not np.shares_memory(g, b), f"{case.id} returned a view of its input"
+
+
+# ============================================================================================
+# batch shapes, empty batches, batch[i] == scalar
+
+
+@pytest.mark.parametrize(
+    "batch", [(), (1,), (5,), (2, 3, 4), (0,), (2, 0), (0, 5), (3, 1, 2)], ids=str
+)
+@cases
+def test_batch_shapes_and_batch_equals_scalar(case, batch):
+    rng = rng_for("batch", case.id, batch)
+    x = case.inputs(rng, batch)
+    got = case(*x)
+    assert len(got) == len(case.outs)
+    for g, (core, kind) in zip(got, case.outs, strict=True):
+        if batch == () and core == ():
+            assert isinstance(g, np.generic) and not isinstance(g, np.ndarray), type(g)
+        else:
+            assert type(g) is np.ndarray, f"{case.id}: array result is {type(g)}"
+        g = np.asarray(g)
+        assert g.shape == batch + core, (case.id, g.shape, batch + core)
+        assert g.dtype == (np.bool_ if kind == "b" else np.float64), g.dtype
+    for idx in np.ndindex(*batch):
+        single = case(*(xi[idx] for xi in x))
+        for g, s in zip(got, single, strict=True):
+            elem = g[idx]
+            assert_same(np.asarray(elem), np.asarray(s), f"{case.id} batch{idx} vs scalar")
+
+
+@cases
+def test_empty_batches(case):
+    for batch in [(0,), (0, 4), (3, 0, 2)]:
+        x = tuple(
+            np.zeros((*batch, *core), dtype=np.int64 if i in case.int_args else np.float64)
+            for i, core in enumerate(case.cores)
+        )
+        got = case(*x)
+        for g, (core, kind) in zip(got, case.outs, strict=True):
+            assert type(g) is np.ndarray and g.shape == batch + core, (case.id, batch)
+            assert g.dtype == (np.bool_ if kind == "b" else np.float64)
+        x32 = case.cast(x, np.float32)
+        for g, (_, kind) in zip(case(*x32), case.outs, strict=True):
+            assert g.dtype == (np.bool_ if kind == "b" else np.float32)
+
+
+# ============================================================================================
+# dtypes
+
+
+def _expect_dtype(out: Any, kind: str, float_dtype: Any) -> None:
+    dt = np.asarray(out).dtype
+    if kind == "b":
+        assert dt == np.bool_, dt
+    else:
+        assert dt == float_dtype, (dt, float_dtype)
+
+
+@pytest.mark.parametrize("batch", [(), (4,)], ids=str)
+@cases
+def test_float32_stays_float32(case, batch):
+    rng = rng_for("f32", case.id, batch)
+    x = case.inputs(rng, batch, np.float32)
+    for i in case.float_args():
+        assert x[i].dtype == np.float32
+    got = case(*x)
+    for g, (_, kind) in zip(got, case.outs, strict=True):
+        _expect_dtype(g, kind, np.float32)
+        if kind == "f" and batch == ():
+            assert isinstance(g, (np.ndarray, np.float32))
+
+
+@cases
+def test_float16_computes_in_float32(case):
+    rng = rng_for("f16", case.id)
+    x32 = case.inputs(rng, (4,), np.float32)
+    x32 = tuple(np.where(np.abs(a) < 6e4, a, 0.5) if a.dtype.kind == "f" else a for a in x32)
+    x = case.cast(x32, np.float16)
+    got = case(*x)
+    ref = case(*case.cast(x, np.float32))
+    for g, (_, kind) in zip(got, case.outs, strict=True):
+        _expect_dtype(g, kind, np.float32)
+    assert_same_outputs(got, ref, f"{case.id} float16")
+
+
+@pytest.mark.parametrize("dtype", [np.int8, np.int32, np.int64], ids=lambda d: np.dtype(d).name)
+@cases
+def test_integers_compute_in_float64(case, dtype):
+    rng = rng_for("int", case.id, dtype)
+    x = case.make_int(rng, (4,), dtype)
+    got = case(*x)
+    for g, (_, kind) in zip(got, case.outs, strict=True):
+        _expect_dtype(g, kind, np.float64)
+    ref = case(*case.cast(x, np.float64))
+    assert_same_outputs(got, ref, f"{case.id} {np.dtype(dtype)}")
+    single = case(*(a[0] for a in x))  # 0-d batch of ints too
+    assert_same_outputs(single, case(*case.cast(tuple(a[0] for a in x), np.float64)))
+
+
+@cases
+def test_bools_compute_in_float64(case):
+    rng = rng_for("bool", case.id)
+    x = case.make_bool(rng, (4,))
+    got = case(*x)
+    for g, (_, kind) in zip(got, case.outs, strict=True):
+        _expect_dtype(g, kind, np.float64)
+    assert_same_outputs(got, case(*case.cast(x, np.float64)), f"{case.id} bool")
+
+
+def _bad_dtype_variants(x: np.ndarray) -> Iterator[tuple[str, Any]]:
+    yield "complex128", x.astype(np.complex128)
+    with np.errstate(over="ignore"):
+        c64 = x.astype(np.complex64)
+    yield "complex64 (zero imaginary part)", c64
+    yield "object", x.astype(object)
+    yield "str", np.full(x.shape, "1.0")
+    yield "bytes", np.full(x.shape, b"1")
+    yield "list of complex", (x + 0j).tolist()
+    yield "datetime64", np.zeros(x.shape, dtype="datetime64[s]")
+
+
+@pytest.mark.parametrize("batch", [(), (3,)], ids=str)
+@pytest.mark.parametrize("p", args_of("any"), ids=case_arg_ids)
+def test_complex_object_str_raise_type_error(p, batch):
+    case, i = p
+    base = case.inputs(rng_for("bad-dtype", case.id, batch), batch)
+    for label, bad in _bad_dtype_variants(base[i]):
+        args = list(base)
+        args[i] = bad
+        try:
+            case(*args)
+        except TypeError:
+            continue
+        except Exception as e:
+            pytest.fail(f"{case.id}({case.args[i]}: {label}) raised {type(e).__name__}: {e}")
+        pytest.fail(f"{case.id}({case.args[i]}: {label}) was accepted")
+
+
+@pytest.mark.parametrize("batch", [(), (2, 3)], ids=str)
+@cases
+def test_python_lists_and_tuples_are_accepted(case, batch):
+    rng = rng_for("list", case.id, batch)
+    x = case.inputs(rng, batch)
+    ref = case(*x)
+    as_list = [a.tolist() for a in x]
+    assert_same_outputs(case(*as_list), ref, f"{case.id} list")
+    if batch == ():
+        as_tuple = [tuple(v) if isinstance(v, list) else v for v in as_list]
+        assert_same_outputs(case(*as_tuple), ref, f"{case.id} tuple")
+
+
+def test_python_scalar_angle_is_accepted():
+    ax = np.array([0.0, 0.0, 2.0])
+    assert_same(so3.from_axis_angle(ax, 0.5), so3.from_axis_angle(ax, np.float64(0.5)))
+    assert_same(so3.from_axis_angle(ax, 1), so3.from_axis_angle(ax, np.array(1.0)))
+    assert_same(so3.from_axis_angle([0, 0, 2], 0.5), so3.from_axis_angle(ax, 0.5))
+
+
+# ============================================================================================
+# wrong shapes
+
+
+def _expected_core_text(core: tuple[int, ...]) -> str:
+    return "(..., " + ", ".join(map(str, core)) + ")"
+
+
+BAD_VEC_SHAPES = [(4,), (2,), (1,), (5, 4), (5, 2), (3, 1), (2, 3, 4), (0,)]
+BAD_MAT_SHAPES = [(3,), (9,), (3, 4), (4, 3), (2, 2), (5, 3), (5, 3, 4), (5, 4, 3), (3, 3, 1)]
+
+
+def _wrong_shape_params():
+    out = []
+    for case, i in args_of("array"):
+        for shape in BAD_VEC_SHAPES if case.cores[i] == V else BAD_MAT_SHAPES:
+            out.append(pytest.param(case, i, shape, id=f"{case.id}:{case.args[i]}:{shape}"))
+    return out
+
+
+@pytest.mark.parametrize(("case", "i", "shape"), _wrong_shape_params())
+def test_wrong_trailing_shape_raises_value_error_naming_the_argument(case, i, shape):
+    """Spec: ValueError "expected `w` with shape (..., 3), got (4,)"."""
+    base = list(case.inputs(rng_for("shape", case.id), ()))
+    base[i] = np.ones(shape)
+    with pytest.raises(ValueError) as info:
+        case(*base)
+    msg = str(info.value)
+    name = case.args[i]
+    assert f"`{name}`" in msg, f"argument name missing: {msg!r}"
+    expected = _expected_core_text(case.cores[i])
+    assert expected in msg, f"expected shape {expected} missing: {msg!r}"
+    if case.cores[i] == V:
+        assert "(..., 3, 3)" not in msg, msg
+    assert str(shape) in msg, f"actual shape {shape} missing: {msg!r}"
+
+
+@pytest.mark.parametrize("p", args_of("array"), ids=case_arg_ids)
+def test_zero_dim_input_raises_value_error(p):
+    case, i = p
+    base = list(case.inputs(rng_for("0d", case.id), ()))
+    for zero_d in (1.0, np.float64(1.0), np.array(2.0), np.float32(1.0), 3):
+        args = list(base)
+        args[i] = zero_d
+        with pytest.raises(ValueError) as info:
+            case(*args)
+        msg = str(info.value)
+        assert f"`{case.args[i]}`" in msg and "()" in msg, msg
+
+
+# ============================================================================================
+# broadcasting in from_axis_angle
+
+
+@pytest.mark.parametrize(
+    ("axis_shape", "angle_shape", "batch"),
+    [
+        ((1, 1, 3), (4, 1), (4, 1)),
+        ((4, 1, 3), (5,), (4, 5)),
+        ((3,), (2, 3), (2, 3)),
+        ((2, 3, 3), (), (2, 3)),
+        ((1, 3), (0,), (0,)),
+        ((6, 3), (6,), (6,)),
+        ((2, 1, 3), (1, 3), (2, 3)),
+    ],
+    ids=str,
+)
+def test_from_axis_angle_broadcasts(axis_shape, angle_shape, batch):
+    rng = rng_for("bcast", axis_shape, angle_shape)
+    axis = rng.normal(size=axis_shape)
+    angle = rng.uniform(-4, 4, size=angle_shape)
+    expected_batch = np.broadcast_shapes(axis_shape[:-1], angle_shape)
+    assert expected_batch == batch
+    out = so3.from_axis_angle(axis, angle)
+    assert out.shape == (*batch, 3, 3)
+    ab = np.broadcast_to(axis, (*batch, 3))
+    gb = np.broadcast_to(angle, batch)
+    for idx in np.ndindex(*batch):
+        assert_same(out[idx], so3.from_axis_angle(ab[idx].copy(), gb[idx].copy()), str(idx))
+
+
+@pytest.mark.parametrize(
+    ("axis_shape", "angle_shape"),
+    [((4, 3), (5,)), ((2, 3, 3), (3, 2)), ((7, 3), (2, 0, 6)), ((0, 3), (2,))],
+    ids=str,
+)
+def test_from_axis_angle_non_broadcastable_raises_numpy_style(axis_shape, angle_shape):
+    with pytest.raises(ValueError, match=r"(?i)broadcast"):
+        so3.from_axis_angle(np.ones(axis_shape), np.ones(angle_shape))
+
+
+def test_from_axis_angle_zero_axis_raises_naming_the_index():
+    axis = np.array([[1.0, 0, 0], [0.0, 0, 0], [0.0, 0, 0]])
+    with pytest.raises(ValueError) as info:
+        so3.from_axis_angle(axis, np.array([0.1, 0.2, 0.3]))
+    assert_names_index(str(info.value), (1,))
+    with pytest.raises(ValueError):
+        so3.from_axis_angle([0.0, 0.0, 0.0], 1.0)
+    with pytest.raises(ValueError):  # a zero axis is an error even at angle 0
+        so3.from_axis_angle([0.0, -0.0, 0.0], 0.0)
+
+
+def test_from_axis_angle_normalises_the_axis():
+    for scale in (1e-300, 1e-5, 1.0, 7.0, 1e300):
+        got = so3.from_axis_angle(np.array([0.0, 0.0, scale]), 0.7)
+        np.testing.assert_allclose(got, so3.exp([0.0, 0.0, 0.7]), rtol=0, atol=2 * EPS)
+
+
+# ============================================================================================
+# NaN / Inf: that element only, no exception, no warning, never hang
+
+
+def assert_names_index(msg: str, idx: tuple[int, ...]) -> None:
+    forms = {str(idx), str(list(idx)), str(idx).replace(" ", "")}
+    if len(idx) == 1:
+        forms |= {f"index {idx[0]}", f"[{idx[0]}]"}
+    assert any(f in msg for f in forms), f"message does not name index {idx}: {msg!r}"
+
+
+def _nonfinite_positions(core: tuple[int, ...]) -> list[tuple[int, ...]]:
+    known = {V: [(0,), (2,)], M: [(0, 0), (1, 2), (2, 0)], A: [()]}
+    if core in known:
+        return known[core]
+    return [tuple(0 for _ in core), tuple(n // 2 for n in core), tuple(n - 1 for n in core)]
+
+
+def check_nonfinite_isolation(case_id: str) -> int:
+    """All NaN/±Inf patterns for one case; returns the number of checks. Runs in-process for
+    cheap functions and in a subprocess (under a timeout) for the SVD family."""
+    case = CASE_BY_ID[case_id]
+    n = 0
+    for dtype in (np.float64, np.float32):
+        clean = case.inputs(rng_for("nan", case.id, dtype), (4,), dtype)
+        ref = case(*clean)
+        for i, core in enumerate(case.cores):
+            if i in case.int_args:
+                continue
+            for pos in _nonfinite_positions(core):
+                for bad in (np.nan, np.inf, -np.inf):
+                    args = [c.copy() for c in clean]
+                    args[i][(2, *pos)] = bad
+                    got = case(*args)
+                    what = f"{case.id}: {case.args[i]}[2][{pos}] = {bad} ({np.dtype(dtype)})"
+                    for g, r in zip(got, ref, strict=True):
+                        for k in (0, 1, 3):
+                            assert_same(np.asarray(g[k]), np.asarray(r[k]), what + f" elem {k}")
+                        e = np.asarray(g[2])
+                        if case.nonfinite == "nan":
+                            assert np.all(np.isnan(e)), f"{what}: got {e}"
+                        elif case.nonfinite == "false":
+                            assert not e, f"{what}: got {e}"
+                        elif case.name == "vee" and pos[0] == pos[-1]:
+                            pass  # a diagonal entry does not enter (S21 − S12)/2: unspecified
+                        else:
+                            assert not np.all(np.isfinite(e)), f"{what}: finite {e}"
+                    n += 1
+        all_nan = [
+            c if i in case.int_args else np.full_like(c, np.nan) for i, c in enumerate(clean)
+        ]
+        for g in case(*all_nan):
+            if case.nonfinite == "nan":
+                assert np.all(np.isnan(g)), f"{case.id}: all-NaN input gave {g}"
+            elif case.nonfinite == "false":
+                assert not np.any(g)
+        n += 1
+    return n
+
+
+@pytest.mark.parametrize("case", IN_PROCESS_CASES, ids=lambda c: c.id)
+def test_nonfinite_element_gives_nan_in_that_element_only(case):
+    assert check_nonfinite_isolation(case.id) > 0
+
+
+_CHILD_PRELUDE = r"""
+import sys, warnings
+import numpy as np
+sys.path.insert(0, HERE_DIR)
+warnings.simplefilter("error")
+import test_semantics as t
+from expcoords import so3
+"""
+
+_NONFINITE_SCRIPT = r"""
+for cid in CASE_IDS:
+    print(cid, t.check_nonfinite_isolation(cid), flush=True)
+inf, nan = np.inf, np.nan
+mats = [np.diag([inf, 1.0, 1.0]), np.full((3, 3), inf), np.full((3, 3), -inf),
+        np.full((3, 3), nan), np.array([[inf, -inf, nan], [1, 2, 3], [0, 0, inf]]),
+        np.array([[1.0, 0, 0], [0, 1, 0], [0, 0, -inf]])]
+for dt in (np.float64, np.float32):
+    for m in mats:
+        m = m.astype(dt)
+        assert np.all(np.isnan(so3.nearest_rotation(m))), m
+        assert np.all(np.isnan(so3.log(m, check="project"))), m
+        assert np.all(np.isnan(so3.log(m, check="none"))), m
+        assert np.all(np.isnan(so3.log(m))), m
+        ax, an = so3.axis_angle(m, check="project")
+        assert np.all(np.isnan(ax)) and np.isnan(an), m
+        assert not so3.is_rotation(m)
+        d, det = so3.diagnostics(m)
+        assert not (np.isfinite(d) and np.isfinite(det)), (m, d, det)
+print("done", flush=True)
+"""
+
+# For c·I and well-separated positive diagonals the polar factor is I and perfectly conditioned.
+_EXTREME_SCRIPT = r"""
+failures = []
+eye = np.eye(3)
+f64_cases = [(c * eye, eye) for c in (5e-324, 1e-320, 1e-310, 1e-300, 1e300, 1e308, 1.7e308)]
+f64_cases += [(np.diag([1e-160, 1.0, 1e160]), eye), (np.diag([5e-324, 1e-320, 1e-310]), eye),
+              (np.full((3, 3), 1e308), None), (np.diag([1e308, -1e308, 1e308]), None),
+              (np.diag([1e-310, 1.0, 1e300]), None)]
+f32_cases = [(np.float32(c) * eye.astype(np.float32), eye) for c in (1e-45, 1e-40, 1e-38, 3e38)]
+for m, expect in f64_cases + f32_cases:
+    tol = 8 * np.finfo(m.dtype).eps
+    label = f"{m.dtype} diag={m.diagonal().tolist()} [0,1]={m[0, 1]}"
+    r = so3.nearest_rotation(m)
+    r64 = r.astype(np.float64)
+    if not np.all(np.isfinite(r)):
+        failures.append(f"nearest_rotation({label}) -> {r.tolist()}")
+    elif np.abs(r64.T @ r64 - eye).max() > tol or np.linalg.det(r64) <= 0:
+        failures.append(f"nearest_rotation({label}) not a rotation: {r.tolist()}")
+    elif expect is not None and np.abs(r64 - expect).max() > tol:
+        failures.append(f"nearest_rotation({label}) = {r.tolist()}, polar factor is I")
+    lw = so3.log(m, check="project")
+    if not np.all(np.isfinite(lw)):
+        failures.append(f"log({label}, check='project') -> {lw.tolist()}")
+print("\n".join(failures))
+print("done" if not failures else "FAILED", flush=True)
+"""
+
+
+def run_child(script: str, timeout: float = 120, **constants: object) -> str:
+    """Run a script in a fresh interpreter (tests/ on sys.path, warnings as errors); return
+    its stdout; fail on a hang or a non-zero exit."""
+    head = "".join(f"{k} = {v!r}\n" for k, v in constants.items())
+    head += f"HERE_DIR = {str(HERE)!r}\n"
+    code = head + textwrap.dedent(_CHILD_PRELUDE) + textwrap.dedent(script)
+    try:
+        proc = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, timeout=timeout
+        )
+    except subprocess.TimeoutExpired as e:
+        pytest.fail(f"hang: no result in {timeout} s; progress so far: {e.stdout!r}")
+    assert proc.returncode == 0, f"stdout:\n{proc.stdout}\nstderr:\n{proc.stderr}"
+    return proc.stdout
+
+
+def test_nonfinite_matrices_never_hang_and_give_nan():
+    """SVD-family functions (nearest_rotation, check='project') on NaN/Inf, in a child process
+    with a timeout: NaN out, element isolation, no exception, no hang."""
+    out = run_child(_NONFINITE_SCRIPT, CASE_IDS=[c.id for c in CASES if c.svd])
+    assert out.strip().endswith("done"), out
+
+
+def test_extreme_finite_matrices_give_rotations():
+    """Finite in -> finite rotation out for nearest_rotation and log(check='project'), from
+    subnormal to DBL_MAX scale; the polar factor where it is well defined."""
+    out = run_child(_EXTREME_SCRIPT)
+    assert out.strip().endswith("done"), out
+
+
+def test_nan_never_raises_in_checking_modes():
+    R = rotations(rng_for("nanraise"), (3,))
+    R[1, 0, 0] = np.nan
+    assert np.all(np.isnan(so3.log(R, check="raise")[1]))
+    ax, an = so3.axis_angle(R, check="raise")
+    assert np.isnan(an[1]) and np.all(np.isfinite(an[[0, 2]]))
+    S = skews(rng_for("nanvee"), (3,))
+    S[1, 0, 1] = np.inf
+    assert not np.all(np.isfinite(so3.vee(S, check=True)[1]))
+    ax = np.array([[1.0, 0, 0], [np.nan, 0, 0], [0, 0, np.inf]])
+    out = so3.from_axis_angle(ax, np.array([1.0, 1.0, 1.0]))
+    assert np.all(np.isnan(out[1:])) and np.all(np.isfinite(out[0]))
+    out = so3.from_axis_angle([1.0, 0, 0], np.array([np.inf, 1.0, -np.inf, np.nan]))
+    assert np.all(np.isnan(out[[0, 2, 3]])) and np.all(np.isfinite(out[1]))
+
+
+# ============================================================================================
+# invalid matrices: log(check=...), is_rotation, diagnostics, nearest_rotation
+
+bad_matrices = pytest.mark.parametrize("bad", list(BAD_MATRICES), ids=str)
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32], ids=["f64", "f32"])
+@bad_matrices
+def test_log_raise_names_the_first_bad_index(bad, dtype):
+    good = rotations(rng_for("bad", bad), (3,), dtype)
+    B = BAD_MATRICES[bad].astype(dtype)
+    batch = np.stack([good[0], B, B, good[2]])
+    for fn in (so3.log, lambda r: so3.axis_angle(r), lambda r: so3.log(r, check="raise")):
+        with pytest.raises(ValueError) as info:
+            fn(batch)
+        assert_names_index(str(info.value), (1,))
+    with pytest.raises(ValueError):
+        so3.log(B)
+    grid = np.broadcast_to(good[0], (2, 3, 3, 3)).copy()
+    grid[1, 2] = B
+    with pytest.raises(ValueError) as info:
+        so3.log(grid)
+    assert_names_index(str(info.value), (1, 2))
+
+
+@bad_matrices
+def test_log_check_none_validates_nothing(bad):
+    good = rotations(rng_for("none", bad), (3,))
+    batch = np.stack([good[0], BAD_MATRICES[bad], good[2]])
+    out = so3.log(batch, check="none")
+    assert type(out) is np.ndarray and out.shape == (3, 3) and out.dtype == np.float64
+    assert_same(out[0], so3.log(good[0]))
+    assert_same(out[2], so3.log(good[2]))
+    ax, an = so3.axis_angle(batch, check="none")
+    assert ax.shape == (3, 3) and an.shape == (3,)
+
+
+@bad_matrices
+def test_log_check_project_is_log_of_nearest_rotation(bad):
+    good = rotations(rng_for("proj", bad), (3,))
+    batch = np.stack([good[0], BAD_MATRICES[bad], good[2]])
+    out = so3.log(batch, check="project")
+    ref = so3.log(so3.nearest_rotation(batch))
+    np.testing.assert_allclose(out, ref, rtol=0, atol=1e-12)
+    assert np.all(np.isfinite(out)) and np.linalg.norm(out[1]) <= PI * (1 + 2 * EPS)
+    np.testing.assert_allclose(out[[0, 2]], so3.log(good[[0, 2]]), rtol=0, atol=1e-14)
+    ax, an = so3.axis_angle(batch, check="project")
+    np.testing.assert_allclose(ax * an[:, None], out, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("check", ["bogus", "", "RAISE", None, True])
+def test_unknown_check_mode_is_rejected(check):
+    R = np.eye(3)
+    with pytest.raises((ValueError, TypeError)):
+        so3.log(R, check=check)
+    with pytest.raises((ValueError, TypeError)):
+        so3.axis_angle(R, check=check)
+
+
+DIAGNOSTICS = {  # (defect max|RᵀR − I|, det)
+    "reflection": (0.0, -1.0),
+    "zeros": (1.0, 0.0),
+    "2I": (3.0, 8.0),
+    "rank1": (8.0 / 9.0, 0.0),
+    "shear": (1.0, 1.0),
+}
+
+
+@bad_matrices
+def test_is_rotation_and_diagnostics_on_invalid_matrices(bad):
+    B = BAD_MATRICES[bad]
+    good = rotations(rng_for("isrot", bad), (2,))
+    batch = np.stack([good[0], B, good[1]])
+    np.testing.assert_array_equal(so3.is_rotation(batch), [True, False, True])
+    r = so3.is_rotation(B)
+    assert isinstance(r, np.bool_) and not r
+    if bad in ("reflection", "minus_rotation", "zeros"):  # det <= 0: no tolerance helps
+        assert not so3.is_rotation(B, tol=10.0)
+    d, det = so3.diagnostics(B)
+    assert isinstance(d, np.float64) and isinstance(det, np.float64)
+    if bad in DIAGNOSTICS:
+        ed, edet = DIAGNOSTICS[bad]
+        assert abs(d - ed) <= 8 * EPS and abs(det - edet) <= 8 * EPS, (d, det)
+    else:  # minus a rotation: orthogonal, det -1
+        assert d <= 8 * EPS and abs(det + 1) <= 8 * EPS
+    ds, dets = so3.diagnostics(batch)
+    assert ds.shape == (3,) and dets.shape == (3,)
+    assert ds[0] <= 8 * EPS and abs(dets[0] - 1) <= 8 * EPS
+
+
+def test_is_rotation_tolerance():
+    R = rodrigues(np.array([0.3, -0.5, 0.9]))
+    slightly = R + 1e-7 * np.array([[1.0, 0, 0], [0, 0, 0], [0, 0, 0]])
+    assert so3.is_rotation(slightly)  # default tol 1e-5 (float64)
+    assert not so3.is_rotation(slightly, tol=1e-9)
+    assert so3.is_rotation(R + 1e-3 * np.eye(3), tol=1e-2)
+    assert not so3.is_rotation(R + 1e-3 * np.eye(3))
+    r32 = R.astype(np.float32) + np.float32(2e-5) * np.eye(3, dtype=np.float32)
+    assert so3.is_rotation(r32)  # default tol 1e-4 for float32
+    assert not so3.is_rotation(R + 5e-5 * np.eye(3))  # 1e-5 for float64
+
+
+def test_log_accepts_slightly_non_orthogonal_within_tolerance():
+    R = rotations(rng_for("slight"), (3,))
+    noisy = R + 1e-7 * rng_for("n").normal(size=R.shape)
+    out = so3.log(noisy)
+    assert out.shape == (3, 3) and np.all(np.isfinite(out))
+    with pytest.raises(ValueError):
+        so3.log(R + 1e-3 * rng_for("n2").normal(size=R.shape))
+    r32 = (R + 3e-6 * rng_for("n3").normal(size=R.shape)).astype(np.float32)
+    assert so3.log(r32).dtype == np.float32
+
+
+def test_nearest_rotation_of_invalid_matrices():
+    from scipy.linalg import polar
+
+    assert_same(so3.nearest_rotation(np.zeros((3, 3))), np.eye(3))  # documented
+    assert_same(so3.nearest_rotation(np.zeros((3, 3), np.float32)), np.eye(3, dtype=np.float32))
+    for name in ("2I", "shear"):
+        B = BAD_MATRICES[name]
+        np.testing.assert_allclose(so3.nearest_rotation(B), polar(B)[0], rtol=0, atol=8 * EPS)
+    for name, B in BAD_MATRICES.items():
+        R = so3.nearest_rotation(B)
+        assert np.abs(R.T @ R - np.eye(3)).max() <= 8 * EPS, name
+        assert abs(np.linalg.det(R) - 1) <= 8 * EPS, name
+        assert so3.is_rotation(R), name
+
+
+def test_vee_check():
+    rng = rng_for("vee")
+    S = skews(rng, (3,))
+    sym = np.array([[0.0, 1, 0], [1, 0, 0], [0, 0, 0]])
+    bad = S.copy()
+    bad[1] += 1e-6 * np.abs(S[1]).max() * sym
+    with pytest.raises(ValueError) as info:
+        so3.vee(bad)
+    assert_names_index(str(info.value), (1,))
+    with pytest.raises(ValueError):
+        so3.vee(np.eye(3))  # symmetric, not skew
+    ok = S.copy()
+    ok[1] += 1e-12 * np.abs(S[1]).max() * sym  # within 1e-8 relative
+    so3.vee(ok)
+    got = so3.vee(bad, check=False)  # the formula, unchecked
+    expect = np.stack(
+        [
+            (bad[:, 2, 1] - bad[:, 1, 2]) / 2,
+            (bad[:, 0, 2] - bad[:, 2, 0]) / 2,
+            (bad[:, 1, 0] - bad[:, 0, 1]) / 2,
+        ],
+        -1,
+    )
+    assert_same(got, expect)
+    assert_same(so3.vee(np.zeros((3, 3))), np.zeros(3))
+    s32 = S.astype(np.float32)
+    s32[1] += np.float32(1e-6) * np.abs(s32[1]).max() * sym.astype(np.float32)
+    so3.vee(s32)  # float32 tolerance is 1e-4
+    s32[2] += np.float32(1e-2) * np.abs(s32[2]).max() * sym.astype(np.float32)
+    with pytest.raises(ValueError) as info:
+        so3.vee(s32)
+    assert_names_index(str(info.value), (2,))
+
+
+# ============================================================================================
+# out=
+
+
+def _has_out(name: str) -> bool:
+    try:
+        return "out" in inspect.signature(getattr(so3, name)).parameters
+    except (TypeError, ValueError):
+        return name in ("exp", "log")
+
+
+OUT_CASES = [c for c in CASES if _has_out(c.name)]
+out_cases = pytest.mark.parametrize("case", OUT_CASES, ids=lambda c: c.id)
+
+
+def test_exp_and_log_take_out():
+    assert {"exp", "log"} <= {c.name for c in OUT_CASES}
+
+
+def _out_shape(case: Case, batch: tuple[int, ...]) -> tuple[int, ...]:
+    return batch + case.outs[0][0]
+
+
+@pytest.mark.parametrize("batch", [(), (5,), (2, 3), (0,)], ids=str)
+@pytest.mark.parametrize("dtype", [np.float64, np.float32], ids=["f64", "f32"])
+@out_cases
+def test_out_is_filled_and_returned(case, dtype, batch):
+    x = case.inputs(rng_for("out", case.id, batch, dtype), batch, dtype)
+    ref = case(*x)[0]
+    out = np.full(_out_shape(case, batch), -7.0, dtype=dtype)
+    res = case(*x, out=out)[0]
+    assert res is out
+    assert_same(out, ref)
+
+
+@out_cases
+def test_out_wrong_shape_or_dtype_is_an_error(case):
+    x = case.inputs(rng_for("outbad", case.id), (4,))
+    shape = _out_shape(case, (4,))
+    wrong_shapes = [shape[1:], (5, *shape[1:]), (4, 1, *shape[1:]), (*shape, 1), (4, 9)]
+    for s in wrong_shapes:
+        with pytest.raises((ValueError, TypeError)):
+            case(*x, out=np.empty(s))
+    for dt in (np.float32, np.int64, np.complex128, np.float16, object):
+        with pytest.raises((ValueError, TypeError)):
+            case(*x, out=np.empty(shape, dtype=dt))
+    x32 = case.cast(x, np.float32)
+    with pytest.raises((ValueError, TypeError)):
+        case(*x32, out=np.empty(shape, dtype=np.float64))
+    ro = np.zeros(shape)
+    ro.flags.writeable = False
+    with pytest.raises((ValueError, TypeError)):
+        case(*x, out=ro)
+    assert not ro.any(), "read-only out was written"
+    with pytest.raises((ValueError, TypeError)):
+        case(*x, out=np.zeros(shape).tolist())
+
+
+def _out_layouts(shape: tuple[int, ...]) -> Iterator[tuple[str, np.ndarray, np.ndarray]]:
+    """(label, out, owner): out is a view into owner; owner elsewhere is a sentinel."""
+    big = np.full((2 * shape[0], *shape[1:]), 99.0)
+    yield "strided", big[::2], big
+    f = np.asfortranarray(np.full(shape, 99.0))
+    yield "F-order", f, f
+    r = np.full(shape, 99.0)
+    yield "negative", r[::-1], r
+    be = np.full(shape, 99.0, dtype=">f8")
+    yield "big-endian", be, be
+
+
+@out_cases
+def test_out_with_unusual_layout_is_correct_or_an_error(case):
+    x = case.inputs(rng_for("outlay", case.id), (4,))
+    ref = case(*x)[0]
+    for label, out, owner in _out_layouts(_out_shape(case, (4,))):
+        try:
+            res = case(*x, out=out)[0]
+        except (ValueError, TypeError):
+            continue
+        assert res is out, label
+        np.testing.assert_array_equal(out, ref, err_msg=f"{case.id} out {label}")
+        if label == "strided":
+            assert np.all(owner[1::2] == 99.0), "wrote outside the out view"
+
+
+def _exp_aliases(w: np.ndarray) -> Iterator[tuple[str, np.ndarray, np.ndarray]]:
+    n = w.shape[0]
+    buf = np.zeros(n * 9)
+    yield "w at the start of out", buf[: n * 3].reshape(n, 3), buf.reshape(n, 3, 3)
+    buf = np.zeros(n * 9)
+    yield "w at the end of out", buf[n * 6 :].reshape(n, 3), buf.reshape(n, 3, 3)
+    out = np.zeros((n, 3, 3))
+    yield "w is a column of out", out[:, :, 0], out
+    out = np.zeros((n, 3, 3))
+    yield "w is a row of out", out[:, 1, :], out
+
+
+def _log_aliases(R: np.ndarray) -> Iterator[tuple[str, np.ndarray, np.ndarray]]:
+    n = R.shape[0]
+    for label, view in [
+        ("out is row 0 of R", lambda a: a[:, 0, :]),
+        ("out is column 2 of R", lambda a: a[:, :, 2]),
+        ("out is the start of R's buffer", lambda a: a.reshape(-1)[: n * 3].reshape(n, 3)),
+        ("out is the end of R's buffer", lambda a: a.reshape(-1)[n * 6 :].reshape(n, 3)),
+    ]:
+        buf = R.copy()
+        yield label, buf, view(buf)
+
+
+def test_out_aliasing_the_input_is_exact_or_an_error():
+    """out sharing memory with the input: the result must be the function of the *original*
+    input (exact in-place semantics), or a ValueError — never garbage."""
+    rng = rng_for("alias")
+    w = vectors(rng, (6,))[1:]  # skip the zero vector
+    ref = so3.exp(w)
+    for label, win, out in _exp_aliases(w):
+        win[...] = w
+        try:
+            res = so3.exp(win, out=out)
+        except ValueError:
+            continue
+        assert res is out, label
+        assert_same(np.ascontiguousarray(out), ref, f"exp: {label}")
+    R = rotations(rng, (6,))
+    ref = so3.log(R)
+    for label, rin, out in _log_aliases(R):
+        try:
+            res = so3.log(rin, out=out)
+        except ValueError:
+            continue
+        assert res is out, label
+        assert_same(np.ascontiguousarray(out), ref, f"log: {label}")
+
+
+def test_out_does_not_mutate_input():
+    w = vectors(rng_for("outmut"), (4,))
+    keep = w.copy()
+    so3.exp(w, out=np.empty((4, 3, 3)))
+    assert_same(w, keep)
+
+
+# ============================================================================================
+# bitwise symmetry, threads
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32], ids=["f64", "f32"])
+def test_exp_of_minus_w_is_the_transpose_bitwise(dtype):
+    w = vectors(rng_for("sym", dtype), (40,), dtype)
+    assert_same(so3.exp(-w), np.ascontiguousarray(np.swapaxes(so3.exp(w), -1, -2)))
+
+
+def test_threads_share_read_only_inputs():
+    """Category 14: threads on shared read-only inputs give results bitwise equal to serial."""
+    rng = rng_for("threads")
+    w = vectors(rng, (40_000,))
+    w.flags.writeable = False
+    R = so3.exp(w)
+    R.flags.writeable = False
+    M = matrices(rng, (5_000,))
+    M.flags.writeable = False
+    jobs: list[tuple[str, Callable[[], Any]]] = [
+        ("exp", lambda: so3.exp(w)),
+        ("log", lambda: so3.log(R)),
+        ("axis_angle", lambda: so3.axis_angle(R)[0]),
+        ("nearest_rotation", lambda: so3.nearest_rotation(M)),
+        ("is_rotation", lambda: so3.is_rotation(M)),
+    ]
+    serial = {name: fn() for name, fn in jobs}
+    results: dict[tuple[str, int], Any] = {}
+    errors: list[BaseException] = []
+
+    def worker(k: int) -> None:
+        try:
+            for name, fn in jobs:
+                results[name, k] = fn()
+        except BaseException as e:  # pragma: no cover - reported below
+            errors.append(e)
+
+    threads = [threading.Thread(target=worker, args=(k,)) for k in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=120)
+    assert not any(t.is_alive() for t in threads), "thread hang"
+    assert not errors, errors
+    for (name, k), res in results.items():
+        assert_same(res, serial[name], f"{name} in thread {k}")
+    assert len(results) == 8 * len(jobs)
+
+
+# ============================================================================================
+# the branch-structure functions: broadcasting, k, axis, tol
+
+
+def test_log_branch_broadcasts_k_against_the_batch():
+    R = rotations(rng_for("lb"), (4, 1))
+    k = np.array([-2, -1, 0, 1, 3])
+    out = so3.log_branch(R, k)
+    assert out.shape == (4, 5, 3) and out.dtype == np.float64
+    for i, j in np.ndindex(4, 5):
+        assert_same(out[i, j], so3.log_branch(R[i, 0], k[j]), f"[{i}, {j}]")
+    assert_same(so3.log_branch(R, 0), so3.log(R))  # k = 0 is log, bitwise
+    assert_same(so3.log_branch(R[0, 0], 2), so3.log_branch(R[0, 0], np.int8(2)))
+    assert_same(so3.log_branch(R[0, 0], 2), so3.log_branch(R[0, 0], 2.0))  # integral float
+    with pytest.raises(ValueError, match=r"(?i)broadcast"):
+        so3.log_branch(rotations(rng_for("lb2"), (4,)), np.zeros(3, dtype=int))
+
+
+@pytest.mark.parametrize("bad_k", [0.5, np.nan, np.inf, [1.0, 2.5], 2.0**63])
+def test_log_branch_non_integer_k_is_a_value_error(bad_k):
+    R = rotations(rng_for("lbk"), (2,))
+    with pytest.raises(ValueError):
+        so3.log_branch(R, bad_k)
+
+
+def test_log_branch_checks_like_log():
+    good = rotations(rng_for("lbc"), (3,))
+    good[1] = BAD_MATRICES["reflection"]
+    with pytest.raises(ValueError) as info:
+        so3.log_branch(good, 1)
+    assert_names_index(str(info.value), (1,))
+    out = so3.log_branch(good, 1, check="project")
+    assert np.all(np.isfinite(out))
+    with pytest.raises((ValueError, TypeError)):
+        so3.log_branch(good, 1, check="bogus")
+
+
+def test_log_near_broadcasts():
+    R = rotations(rng_for("ln"), (4,))
+    ref = vectors(rng_for("ln2"), (2, 1))
+    out = so3.log_near(R, ref)
+    assert out.shape == (2, 4, 3)
+    for i, j in np.ndindex(2, 4):
+        assert_same(out[i, j], so3.log_near(R[j], ref[i, 0]), f"[{i}, {j}]")
+    with pytest.raises(ValueError, match=r"(?i)broadcast"):
+        so3.log_near(R, np.zeros((3, 3)))
+    assert so3.log_near(R.astype(np.float32), ref.astype(np.float32)).dtype == np.float32
+    assert so3.log_near(R.astype(np.float32), ref).dtype == np.float64  # documented
+
+
+def test_unwrap_axis_argument():
+    w = vectors(rng_for("uw"), (6, 4))  # (N=6, batch 4, 3) with axis=0
+    got = so3.unwrap(w, axis=0)
+    ref = np.moveaxis(so3.unwrap(np.ascontiguousarray(np.moveaxis(w, 0, -2))), -2, 0)
+    assert_same(got, np.ascontiguousarray(ref))
+    assert_same(so3.unwrap(w, axis=-3), got)
+    for bad_axis in (2, -1, 3, -4):  # the component axis, or out of range
+        with pytest.raises(ValueError):
+            so3.unwrap(w, axis=bad_axis)
+    with pytest.raises(ValueError) as info:
+        so3.unwrap(np.zeros((5, 4)))
+    assert "`w`" in str(info.value)
+    with pytest.raises(ValueError):
+        so3.unwrap(np.zeros(3))  # no sequence axis
+    with pytest.raises(ValueError):
+        so3.unwrap(1.0)
+    assert so3.unwrap(np.zeros((0, 3))).shape == (0, 3)
+
+
+def test_unwrap_recovers_a_spin():
+    """The docstring's example: a quarter turn per sample through three turns."""
+    w = np.outer(np.arange(13) * PI / 2, [0.0, 0.0, 1.0])
+    raw = so3.log(so3.exp(w))
+    assert np.max(np.abs(raw)) <= PI * (1 + 2 * EPS)
+    np.testing.assert_allclose(so3.unwrap(raw), w, rtol=0, atol=64 * EPS)
+    cont = so3.unwrap(raw)
+    assert_same(so3.unwrap(cont), cont)  # already continuous: unchanged, bitwise
+
+
+def test_equivalent_semantics():
+    w1, w2 = vector_pairs(rng_for("eq"), (8,))
+    res = so3.equivalent(w1, w2)
+    assert res.dtype == np.bool_ and res.shape == (8,)
+    assert np.all(res[::2]), (w1[::2], w2[::2])  # −(2π − θ)·u is the same rotation
+    r = so3.equivalent(w1[1], w1[1])
+    assert isinstance(r, np.bool_) and r
+    assert not so3.equivalent([0.5, 0.0, 0.0], [-0.5, 0.0, 0.0])
+    assert so3.equivalent([0.5, 0.0, 0.0], [0.5 + 1e-9, 0.0, 0.0], tol=1e-8)
+    assert not so3.equivalent([0.5, 0.0, 0.0], [0.5 + 1e-9, 0.0, 0.0])
+    out = so3.equivalent(w1[:4, None], w2[None, :5])
+    assert out.shape == (4, 5)
+    for i, j in np.ndindex(4, 5):
+        assert_same(out[i, j], so3.equivalent(w1[i], w2[j]))
+    with pytest.raises(ValueError, match=r"(?i)broadcast"):
+        so3.equivalent(np.zeros((4, 3)), np.zeros((5, 3)))
+    assert not so3.equivalent([np.nan, 0.0, 0.0], [0.0, 0.0, 0.0])
