@@ -13,3 +13,8 @@ from expcoords._core import so3 as _so3
 # Re-export every compiled entry point of ``expcoords._core.so3`` under its own name.
 __all__ = sorted(name for name in dir(_so3) if not name.startswith("_"))
 globals().update({name: getattr(_so3, name) for name in __all__})
+
+# Python-level glue of the rotation toolkit (RNG draw, scipy objects); numerics stay in Rust.
+from expcoords._toolkit import from_scipy, random, to_scipy  # noqa: E402, F401
+
+__all__ = sorted([*__all__, "from_scipy", "random", "to_scipy"])

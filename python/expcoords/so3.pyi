@@ -1,4 +1,4 @@
-from typing import Literal, TypeAlias, overload
+from typing import Any, Literal, TypeAlias, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -9,14 +9,36 @@ _Scalar: TypeAlias = np.floating | npt.NDArray[np.floating]
 _Check: TypeAlias = Literal["raise", "project", "none"]
 
 __all__ = [
+    "act",
+    "adjoint",
     "axis_angle",
+    "compose",
     "diagnostics",
+    "distance",
     "exp",
     "from_axis_angle",
+    "from_euler",
+    "from_gibbs",
+    "from_mrp",
+    "from_quat",
+    "from_scipy",
     "hat",
+    "inverse",
     "is_rotation",
     "log",
+    "mean",
+    "minus",
     "nearest_rotation",
+    "plus",
+    "quat_from_rotvec",
+    "random",
+    "rotvec_from_quat",
+    "slerp",
+    "to_euler",
+    "to_gibbs",
+    "to_mrp",
+    "to_quat",
+    "to_scipy",
     "vee",
 ]
 
@@ -45,3 +67,54 @@ def nearest_rotation(R: npt.ArrayLike) -> _Floats: ...
 # --- branch structure (log_branch, log_near, unwrap, equivalent) ---
 
 # --- Jacobians ---
+
+# --- toolkit ---
+
+_Order: TypeAlias = Literal["xyzw", "wxyz"]
+
+@overload
+def compose(R1: _F32, R2: _F32) -> _F32: ...
+@overload
+def compose(R1: npt.ArrayLike, R2: npt.ArrayLike) -> _Floats: ...
+@overload
+def inverse(R: _F32) -> _F32: ...
+@overload
+def inverse(R: npt.ArrayLike) -> _Floats: ...
+def act(R: npt.ArrayLike, v: npt.ArrayLike) -> _Floats: ...
+def plus(R: npt.ArrayLike, w: npt.ArrayLike) -> _Floats: ...
+def minus(R1: npt.ArrayLike, R2: npt.ArrayLike, check: _Check = "raise") -> _Floats: ...
+def distance(R1: npt.ArrayLike, R2: npt.ArrayLike, check: _Check = "raise") -> _Scalar: ...
+@overload
+def adjoint(R: _F32) -> _F32: ...
+@overload
+def adjoint(R: npt.ArrayLike) -> _Floats: ...
+def to_quat(
+    R: npt.ArrayLike, order: _Order = "xyzw", canonical: bool = True, check: _Check = "raise"
+) -> _Floats: ...
+def from_quat(q: npt.ArrayLike, order: _Order = "xyzw") -> _Floats: ...
+def quat_from_rotvec(w: npt.ArrayLike, order: _Order = "xyzw") -> _Floats: ...
+def rotvec_from_quat(q: npt.ArrayLike, order: _Order = "xyzw") -> _Floats: ...
+def slerp(
+    R1: npt.ArrayLike, R2: npt.ArrayLike, t: npt.ArrayLike, check: _Check = "raise"
+) -> _Floats: ...
+def mean(
+    R: npt.ArrayLike,
+    weights: npt.ArrayLike | None = None,
+    method: Literal["geodesic", "chordal"] = "geodesic",
+    check: _Check = "raise",
+) -> _Floats: ...
+def to_euler(
+    R: npt.ArrayLike, seq: str, degrees: bool = False, check: _Check = "raise"
+) -> _Floats: ...
+def from_euler(seq: str, angles: npt.ArrayLike, degrees: bool = False) -> _Floats: ...
+def to_mrp(R: npt.ArrayLike, check: _Check = "raise") -> _Floats: ...
+def from_mrp(p: npt.ArrayLike) -> _Floats: ...
+def to_gibbs(R: npt.ArrayLike, check: _Check = "raise") -> _Floats: ...
+def from_gibbs(g: npt.ArrayLike) -> _Floats: ...
+def random(
+    shape: int | tuple[int, ...] = (),
+    rng: int | np.random.Generator | None = None,
+    dtype: npt.DTypeLike = ...,
+) -> _Floats: ...
+def from_scipy(rot: Any) -> _Floats: ...
+def to_scipy(R: npt.ArrayLike, check: str = "raise") -> Any: ...

@@ -16,6 +16,7 @@ mod arrays;
 mod so3;
 mod so3_branch;
 mod so3_jacobian;
+mod so3_toolkit;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -627,6 +627,7 @@ pub fn register(parent: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nearest_rotation, &m)?)?;
     crate::so3_branch::register(&m)?;
     crate::so3_jacobian::register(&m)?;
+    crate::so3_toolkit::register(&m)?;
     parent.add_submodule(&m)?;
     Ok(())
 }

@@ -92,3 +92,125 @@ pub fn diagnostics<T: Real>(
 ) -> Result<(), Error<T>> {
     map(r, out, super::diagnostics)
 }
+
+// --- toolkit: group operations, quaternions, interpolation, parametrisations ---
+
+/// Applies an infallible two-argument element function over equal-length slices.
+fn map2<A, B, C, T>(
+    a: &[A],
+    b: &[B],
+    out: &mut [C],
+    f: impl Fn(&A, &B) -> C,
+) -> Result<(), Error<T>> {
+    same_len(a, b)?;
+    same_len(a, out)?;
+    for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
+        *o = f(x, y);
+    }
+    Ok(())
+}
+
+/// [`super::compose`] of each pair.
+///
+/// ```
+/// use expcoords::so3::{self, batch};
+/// let a = [so3::exp(&[0.1f64, 0.2, 0.3])];
+/// let mut out = [[[0.0; 3]; 3]];
+/// batch::compose(&a, &a, &mut out).unwrap();
+/// assert_eq!(out[0], so3::compose(&a[0], &a[0]));
+/// ```
+pub fn compose<T: Real>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
+    map2(a, b, out, super::compose)
+}
+
+/// [`super::inverse`] of each matrix.
+pub fn inverse<T: Real>(r: &[Mat3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
+    map(r, out, super::inverse)
+}
+
+/// [`super::act`] of each pair.
+pub fn act<T: Real>(r: &[Mat3<T>], v: &[Vec3<T>], out: &mut [Vec3<T>]) -> Result<(), Error<T>> {
+    map2(r, v, out, super::act)
+}
+
+/// [`super::plus`] of each pair.
+pub fn plus<T: Real>(r: &[Mat3<T>], w: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
+    map2(r, w, out, super::plus)
+}
+
+/// [`super::minus`] of each pair.
+pub fn minus<T: Real>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Vec3<T>]) -> Result<(), Error<T>> {
+    map2(a, b, out, super::minus)
+}
+
+/// [`super::distance`] of each pair.
+pub fn distance<T: Real>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [T]) -> Result<(), Error<T>> {
+    map2(a, b, out, super::distance)
+}
+
+/// [`super::slerp`] of each pair at the matching `t`.
+pub fn slerp<T: Real>(
+    a: &[Mat3<T>],
+    b: &[Mat3<T>],
+    t: &[T],
+    out: &mut [Mat3<T>],
+) -> Result<(), Error<T>> {
+    same_len(a, t)?;
+    map2(a, b, out, |_, _| [[T::ZERO; 3]; 3])?;
+    for (((o, x), y), &s) in out.iter_mut().zip(a).zip(b).zip(t) {
+        *o = super::slerp(x, y, s);
+    }
+    Ok(())
+}
+
+/// [`super::to_quat`] of each matrix (`[w, x, y, z]`).
+pub fn to_quat<T: Real>(
+    r: &[Mat3<T>],
+    out: &mut [super::Quat<T>],
+    canonical: bool,
+) -> Result<(), Error<T>> {
+    map(r, out, |m| super::to_quat(m, canonical))
+}
+
+/// [`super::from_quat`] of each quaternion; stops at the first zero quaternion.
+pub fn from_quat<T: Real>(q: &[super::Quat<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
+    try_map(q, out, super::from_quat)
+}
+
+/// [`super::to_euler`] of each matrix.
+pub fn to_euler<T: Real>(
+    r: &[Mat3<T>],
+    seq: super::EulerSeq,
+    out: &mut [Vec3<T>],
+) -> Result<(), Error<T>> {
+    map(r, out, |m| super::to_euler(m, seq))
+}
+
+/// [`super::from_euler`] of each angle triple.
+pub fn from_euler<T: Real>(
+    seq: super::EulerSeq,
+    angles: &[Vec3<T>],
+    out: &mut [Mat3<T>],
+) -> Result<(), Error<T>> {
+    map(angles, out, |a| super::from_euler(seq, a))
+}
+
+/// [`super::to_mrp`] of each matrix.
+pub fn to_mrp<T: Real>(r: &[Mat3<T>], out: &mut [Vec3<T>]) -> Result<(), Error<T>> {
+    map(r, out, super::to_mrp)
+}
+
+/// [`super::from_mrp`] of each vector.
+pub fn from_mrp<T: Real>(p: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
+    map(p, out, super::from_mrp)
+}
+
+/// [`super::to_gibbs`] of each matrix.
+pub fn to_gibbs<T: Real>(r: &[Mat3<T>], out: &mut [Vec3<T>]) -> Result<(), Error<T>> {
+    map(r, out, super::to_gibbs)
+}
+
+/// [`super::from_gibbs`] of each vector.
+pub fn from_gibbs<T: Real>(g: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
+    map(g, out, super::from_gibbs)
+}

@@ -12,20 +12,30 @@ mod axis_angle;
 pub mod batch;
 mod check;
 mod error;
+mod euler;
 mod exp;
+mod group;
 mod hat;
+mod interp;
 mod log;
 mod norm;
+mod params;
 mod polar;
 mod quat;
+mod quaternion;
 
 pub use axis_angle::{axis_angle, from_axis_angle};
 pub use check::{Diagnostics, diagnostics, is_rotation, log_checked};
 pub use error::{Error, Invalid};
+pub use euler::{EulerSeq, GIMBAL_TOL, from_euler, to_euler};
 pub use exp::exp;
+pub use group::{act, adjoint, compose, distance, inverse, minus, plus};
 pub use hat::{hat, skew_defect, vee, vee_checked};
+pub use interp::{MEAN_MAX_ITERATIONS, MeanMethod, mean, slerp};
 pub use log::log;
+pub use params::{from_gibbs, from_mrp, to_gibbs, to_mrp};
 pub use polar::nearest_rotation;
+pub use quaternion::{Quat, from_quat, quat_from_rotvec, rotvec_from_quat, to_quat};
 
 /// A vector of ℝ³ (exponential coordinates, an axis, a point).
 pub type Vec3<T> = [T; 3];

@@ -1,0 +1,200 @@
+//! Group operations of SO(3): composition, inverse, action, right-⊕/⊖, geodesic distance, adjoint
+//! (Solà et al. 2018, "A micro Lie theory", §2–3).
+
+use super::log::unit_parts;
+use super::{Mat3, Vec3, exp, log};
+use crate::Real;
+
+/// True when every entry is finite.
+#[inline(always)]
+pub(crate) fn finite<T: Real>(m: &Mat3<T>) -> bool {
+    m.iter().flatten().all(|x| x.is_finite())
+}
+
+/// `a · b`, each entry summed left to right.
+#[inline(always)]
+pub(crate) fn matmul<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> Mat3<T> {
+    let mut c = [[T::ZERO; 3]; 3];
+    for (ci, ai) in c.iter_mut().zip(a) {
+        for (j, cij) in ci.iter_mut().enumerate() {
+            *cij = (ai[0] * b[0][j] + ai[1] * b[1][j]) + ai[2] * b[2][j];
+        }
+    }
+    c
+}
+
+/// `aᵀ · b` without forming the transpose.
+#[inline(always)]
+pub(crate) fn matmul_tn<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> Mat3<T> {
+    let mut c = [[T::ZERO; 3]; 3];
+    for (i, ci) in c.iter_mut().enumerate() {
+        for (j, cij) in ci.iter_mut().enumerate() {
+            *cij = (a[0][i] * b[0][j] + a[1][i] * b[1][j]) + a[2][i] * b[2][j];
+        }
+    }
+    c
+}
+
+/// The composition `a · b` (apply `b` first, then `a`): the group product of SO(3).
+///
+/// A plain 3×3 product, entries summed left to right; no re-orthogonalisation (the product of
+/// two rotations with defect δ has defect ≤ 2δ + 3 eps). No validation. A non-finite entry in
+/// either factor gives an all-NaN result.
+///
+/// ```
+/// use expcoords::so3::{compose, exp};
+/// let a = exp(&[0.0f64, 0.0, 0.3]);
+/// let b = exp(&[0.0f64, 0.0, 0.4]);
+/// let c = compose(&a, &b);
+/// let e = exp(&[0.0, 0.0, 0.7]);
+/// assert!((0..3).all(|i| (0..3).all(|j| (c[i][j] - e[i][j]).abs() < 4e-16)));
+/// ```
+#[inline]
+pub fn compose<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> Mat3<T> {
+    if !(finite(a) && finite(b)) {
+        return [[T::NAN; 3]; 3];
+    }
+    matmul(a, b)
+}
+
+/// The inverse of a rotation, its transpose `rᵀ` (exact). Non-finite input gives all NaN.
+///
+/// ```
+/// use expcoords::so3::{exp, inverse};
+/// let w = [0.1f64, -0.2, 0.3];
+/// assert_eq!(inverse(&exp(&w)), exp(&[-0.1, 0.2, -0.3]));
+/// ```
+#[inline]
+pub fn inverse<T: Real>(r: &Mat3<T>) -> Mat3<T> {
+    if !finite(r) {
+        return [[T::NAN; 3]; 3];
+    }
+    [
+        [r[0][0], r[1][0], r[2][0]],
+        [r[0][1], r[1][1], r[2][1]],
+        [r[0][2], r[1][2], r[2][2]],
+    ]
+}
+
+/// The action of a rotation on a vector, `r · v` (rotate `v`). Non-finite input gives NaN.
+///
+/// ```
+/// use expcoords::so3::{act, exp};
+/// let r = exp(&[0.0f64, 0.0, std::f64::consts::FRAC_PI_2]);
+/// let v = act(&r, &[1.0, 0.0, 0.0]);
+/// assert!(v[0].abs() < 4e-16 && (v[1] - 1.0).abs() < 4e-16 && v[2] == 0.0);
+/// ```
+#[inline]
+pub fn act<T: Real>(r: &Mat3<T>, v: &Vec3<T>) -> Vec3<T> {
+    if !(finite(r) && v.iter().all(|x| x.is_finite())) {
+        return [T::NAN; 3];
+    }
+    let row = |i: usize| (r[i][0] * v[0] + r[i][1] * v[1]) + r[i][2] * v[2];
+    [row(0), row(1), row(2)]
+}
+
+/// Right-plus, `r ⊕ w = r · exp(w)` (Solà et al. eq. 25): move from `r` along the tangent
+/// vector `w` expressed in the local (body) frame. Any `w` (see [`exp`]).
+///
+/// ```
+/// use expcoords::so3::{exp, plus};
+/// let i = exp(&[0.0f64; 3]);
+/// assert_eq!(plus(&i, &[0.1, 0.2, 0.3]), exp(&[0.1, 0.2, 0.3]));
+/// ```
+#[inline]
+pub fn plus<T: Real>(r: &Mat3<T>, w: &Vec3<T>) -> Mat3<T> {
+    compose(r, &exp(w))
+}
+
+/// Right-minus, `a ⊖ b = log(bᵀ · a)` (Solà et al. eq. 26): the local tangent vector that
+/// takes `b` to `a`, so `plus(b, minus(a, b)) == a`. |result| ∈ [0, π]; at an exact half turn
+/// the sign rule of [`log`]. No validation; the stable [`log`] of the product.
+///
+/// ```
+/// use expcoords::so3::{exp, minus};
+/// let a = exp(&[0.0f64, 0.0, 0.5]);
+/// let b = exp(&[0.0f64, 0.0, 0.2]);
+/// let d = minus(&a, &b);
+/// assert!(d[0] == 0.0 && d[1] == 0.0 && (d[2] - 0.3).abs() < 1e-15);
+/// ```
+#[inline]
+pub fn minus<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> Vec3<T> {
+    log(&matmul_tn(b, a))
+}
+
+/// The geodesic distance |log(aᵀ · b)| ∈ [0, π]: the angle of the relative rotation.
+///
+/// θ = 2·atan2(|v|, q_w) of Shepperd's quaternion of aᵀb (no `acos` of a trace): relative
+/// accuracy to a few eps from tiny angles to exactly π (where atan2(|v|, 0) = π/2 exactly).
+/// Non-finite input gives NaN. `distance(a, b) == distance(b, a)` up to rounding.
+///
+/// ```
+/// use expcoords::so3::{distance, exp};
+/// let a = exp(&[0.0f64, 0.0, 0.0]);
+/// let b = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]];
+/// assert_eq!(distance(&a, &b), std::f64::consts::PI);
+/// let t = distance(&a, &exp(&[1e-200f64, 0.0, 0.0]));
+/// assert_eq!(t, 1e-200);
+/// ```
+#[inline]
+pub fn distance<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> T {
+    match unit_parts(&matmul_tn(a, b)) {
+        Some((_, n, qw)) => T::TWO * n.atan2(qw),
+        None => T::NAN,
+    }
+}
+
+/// The adjoint matrix of SO(3), `Ad_r = r` (Solà et al. eq. 138): `r · exp(w) · rᵀ = exp(Ad_r · w)`.
+/// Non-finite input gives all NaN.
+///
+/// ```
+/// use expcoords::so3::{adjoint, exp};
+/// let r = exp(&[0.3f64, 0.1, -0.2]);
+/// assert_eq!(adjoint(&r), r);
+/// ```
+#[inline]
+pub fn adjoint<T: Real>(r: &Mat3<T>) -> Mat3<T> {
+    if !finite(r) {
+        return [[T::NAN; 3]; 3];
+    }
+    *r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plus_minus_round_trip() {
+        let a = exp(&[0.3f64, -1.0, 2.5]);
+        let b = exp(&[-0.7f64, 0.2, 0.4]);
+        let d = minus(&a, &b);
+        let back = plus(&b, &d);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((back[i][j] - a[i][j]).abs() < 8.0 * f64::EPSILON);
+            }
+        }
+    }
+
+    #[test]
+    fn nan_propagates_to_the_whole_element() {
+        let mut a = exp(&[0.3f64, -1.0, 2.5]);
+        a[1][2] = f64::NAN;
+        assert!(compose(&a, &a).iter().flatten().all(|x| x.is_nan()));
+        assert!(inverse(&a).iter().flatten().all(|x| x.is_nan()));
+        assert!(act(&a, &[1.0, 0.0, 0.0]).iter().all(|x| x.is_nan()));
+        assert!(distance(&a, &a).is_nan());
+        assert!(minus(&a, &a).iter().all(|x| x.is_nan()));
+    }
+
+    #[test]
+    fn distance_near_pi() {
+        let i = exp(&[0.0f64; 3]);
+        for d in [0.0, 1e-15, 1e-10, 1e-5] {
+            let t = std::f64::consts::PI - d;
+            let got = distance(&i, &exp(&[0.0, t * 0.6, t * 0.8]));
+            assert!((got - t).abs() <= 4.0 * f64::EPSILON * t, "{d}: {got}");
+        }
+    }
+}

@@ -1,0 +1,259 @@
+//! Unit quaternions ↔ rotation matrices and rotation vectors (Solà et al. 2018, §4; Shepperd 1978).
+//!
+//! Quaternions here are `[w, x, y, z]` (scalar first, Hamilton convention, active rotation
+//! `R(q)·v = q ⊗ v ⊗ q*`). The Python layer also offers the scalar-last `xyzw` order.
+
+use super::group::finite;
+use super::log::angle_over_norm;
+use super::norm::norm3;
+use super::{Invalid, Mat3, Vec3, quat};
+use crate::Real;
+
+/// A quaternion `[w, x, y, z]` (scalar first).
+pub type Quat<T> = [T; 4];
+
+/// |q| by a scaled sum of squares (no overflow or underflow of |q|²).
+#[inline(always)]
+pub(crate) fn norm4<T: Real>(q: &Quat<T>) -> T {
+    let m = q[0].abs().max(q[1].abs()).max(q[2].abs()).max(q[3].abs());
+    let (s, back) = if m > T::BIG {
+        (T::SCALE_DOWN, T::SCALE_UP)
+    } else if m < T::SMALL {
+        (T::SCALE_UP, T::SCALE_DOWN)
+    } else {
+        (T::ONE, T::ONE)
+    };
+    let (a, b, c, d) = (q[0] * s, q[1] * s, q[2] * s, q[3] * s);
+    (((a * a + b * b) + c * c) + d * d).sqrt() * back
+}
+
+/// q/|q| to full precision for any finite non-zero q (the division happens on the exactly
+/// rescaled quaternion).
+#[inline(always)]
+pub(crate) fn unit4<T: Real>(q: &Quat<T>) -> Quat<T> {
+    let m = q[0].abs().max(q[1].abs()).max(q[2].abs()).max(q[3].abs());
+    let s = if m > T::BIG {
+        T::SCALE_DOWN
+    } else if m < T::SMALL {
+        T::SCALE_UP
+    } else {
+        T::ONE
+    };
+    let (a, b, c, d) = (q[0] * s, q[1] * s, q[2] * s, q[3] * s);
+    let n = (((a * a + b * b) + c * c) + d * d).sqrt();
+    [a / n, b / n, c / n, d / n]
+}
+
+/// Hamilton product `p ⊗ q` (Solà et al. eq. 12), scalar first.
+#[inline(always)]
+pub(crate) fn qmul<T: Real>(p: &Quat<T>, q: &Quat<T>) -> Quat<T> {
+    [
+        ((p[0] * q[0] - p[1] * q[1]) - p[2] * q[2]) - p[3] * q[3],
+        ((p[0] * q[1] + p[1] * q[0]) + p[2] * q[3]) - p[3] * q[2],
+        ((p[0] * q[2] - p[1] * q[3]) + p[2] * q[0]) + p[3] * q[1],
+        ((p[0] * q[3] + p[1] * q[2]) - p[2] * q[1]) + p[3] * q[0],
+    ]
+}
+
+/// The unit quaternion `[w, x, y, z]` of a rotation matrix.
+///
+/// Shepperd's method (the largest of the four pivots, no cancellation), normalised with a
+/// scaled norm. `canonical = true`: w ≥ 0, and at w = 0 (a half turn) the first non-zero of
+/// (x, y, z) is positive — the same rule as [`super::log`]'s π tie, so `to_quat` and `log` agree
+/// on every half turn. `canonical = false`: the sign that makes the largest-magnitude component
+/// positive (Shepperd's pivot; scipy's `canonical=False` convention up to ties).
+/// Accuracy ≤ 2 eps per component on rotations. Non-finite input gives NaN. No validation.
+///
+/// ```
+/// use expcoords::so3::to_quat;
+/// let half_turn = [[-1.0f64, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+/// assert_eq!(to_quat(&half_turn, true), [0.0, 0.0, 1.0, 0.0]);
+/// let i = [[1.0f64, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+/// assert_eq!(to_quat(&i, true), [1.0, 0.0, 0.0, 0.0]);
+/// ```
+#[inline]
+pub fn to_quat<T: Real>(r: &Mat3<T>, canonical: bool) -> Quat<T> {
+    if !finite(r) {
+        return [T::NAN; 4];
+    }
+    let mut q = unit4(&quat::shepperd(r));
+    if !canonical {
+        let mut k = 0;
+        for i in 1..4 {
+            if q[i].abs() > q[k].abs() {
+                k = i;
+            }
+        }
+        if q[k] < T::ZERO {
+            for c in q.iter_mut() {
+                *c = -*c;
+            }
+        }
+    }
+    q
+}
+
+/// The rotation matrix of the quaternion `[w, x, y, z]`, normalised first (any non-zero
+/// finite magnitude; q and −q give the same matrix).
+///
+/// R = I + 2w·hat(v) + 2·hat(v)² of the unit quaternion (Solà et al. eq. 115), orthogonal to a
+/// few eps. The zero quaternion is [`Invalid::ZeroAxis`] (it has no direction); NaN or ±∞ in a
+/// component gives an all-NaN matrix.
+///
+/// ```
+/// use expcoords::so3::{from_quat, Invalid};
+/// let r = from_quat(&[0.0f64, 0.0, 0.0, 2.0]).unwrap();
+/// assert_eq!(r, [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]);
+/// assert_eq!(from_quat(&[0.0f64; 4]), Err(Invalid::ZeroAxis));
+/// ```
+#[inline]
+pub fn from_quat<T: Real>(q: &Quat<T>) -> Result<Mat3<T>, Invalid<T>> {
+    if !q.iter().all(|x| x.is_finite()) {
+        return Ok([[T::NAN; 3]; 3]);
+    }
+    if q.iter().all(|&x| x == T::ZERO) {
+        return Err(Invalid::ZeroAxis);
+    }
+    let u = unit4(q);
+    Ok(quat::matrix(u[0], u[1], u[2], u[3]))
+}
+
+/// The unit quaternion `[cos(θ/2), sin(θ/2)·w/θ]` of the rotation vector `w` (θ = |w|).
+///
+/// Not canonicalised: for θ > π the scalar part is negative (this is the double-cover lift of
+/// the path t·w, continuous in w). Below [`Real::EXP_SERIES_MAX`] the series
+/// sin(θ/2)/θ = 1/2 − θ²/48 (truncation θ⁴/3840 relative, < eps/100). Any finite w (θ from a
+/// scaled norm); non-finite gives NaN.
+///
+/// ```
+/// use expcoords::so3::quat_from_rotvec;
+/// let q = quat_from_rotvec(&[std::f64::consts::PI, 0.0, 0.0]);
+/// assert!(q[0].abs() < 1e-16 && q[1] == 1.0);
+/// assert_eq!(quat_from_rotvec(&[0.0f64; 3]), [1.0, 0.0, 0.0, 0.0]);
+/// ```
+#[inline]
+pub fn quat_from_rotvec<T: Real>(w: &Vec3<T>) -> Quat<T> {
+    let [x, y, z] = *w;
+    if !(x.is_finite() && y.is_finite() && z.is_finite()) {
+        return [T::NAN; 4];
+    }
+    let m = x.abs().max(y.abs()).max(z.abs());
+    let (s, up) = if m > T::BIG {
+        (
+            [x * T::SCALE_DOWN, y * T::SCALE_DOWN, z * T::SCALE_DOWN],
+            T::SCALE_UP,
+        )
+    } else {
+        (*w, T::ONE)
+    };
+    let t = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
+    if t * up < T::EXP_SERIES_MAX {
+        let t2 = t * t;
+        let k = T::HALF - t2 / T::from_f64(48.0);
+        let c = T::ONE - t2 / T::from_f64(8.0);
+        return [c, k * x, k * y, k * z];
+    }
+    let h = t * (up * T::HALF);
+    let (sh, ch) = h.sin_cos();
+    let k = sh / t;
+    [ch, k * s[0], k * s[1], k * s[2]]
+}
+
+/// The principal rotation vector (|w| ∈ [0, π]) of the quaternion `[w, x, y, z]`, any non-zero
+/// magnitude: equal to `log(from_quat(q))`.
+///
+/// q is flipped to q_w ≥ 0 (at q_w = 0 the π-tie rule of [`super::log`]), then θ = 2·atan2(|v|, q_w)
+/// and w = (θ/|v|)·v as in [`super::log`] (scale-invariant, so no normalisation is needed).
+/// The zero quaternion is [`Invalid::ZeroAxis`]; non-finite gives NaN.
+///
+/// ```
+/// use expcoords::so3::rotvec_from_quat;
+/// let w = rotvec_from_quat(&[0.0f64, 0.0, -3.0, 0.0]).unwrap();
+/// assert_eq!(w, [0.0, std::f64::consts::PI, 0.0]);
+/// ```
+#[inline]
+pub fn rotvec_from_quat<T: Real>(q: &Quat<T>) -> Result<Vec3<T>, Invalid<T>> {
+    if !q.iter().all(|x| x.is_finite()) {
+        return Ok([T::NAN; 3]);
+    }
+    if q.iter().all(|&x| x == T::ZERO) {
+        return Err(Invalid::ZeroAxis);
+    }
+    let q = canonical_sign(q);
+    let v = [q[1], q[2], q[3]];
+    let f = angle_over_norm(norm3(&v), q[0]);
+    Ok([f * v[0], f * v[1], f * v[2]])
+}
+
+/// ±q with w ≥ 0, and at w = 0 the first non-zero of (x, y, z) positive; −0 becomes +0.
+#[inline(always)]
+pub(crate) fn canonical_sign<T: Real>(q: &Quat<T>) -> Quat<T> {
+    let lead = if q[0] != T::ZERO {
+        q[0]
+    } else if q[1] != T::ZERO {
+        q[1]
+    } else if q[2] != T::ZERO {
+        q[2]
+    } else {
+        q[3]
+    };
+    let mut out = *q;
+    if lead < T::ZERO {
+        for c in out.iter_mut() {
+            *c = -*c;
+        }
+    }
+    for c in out.iter_mut() {
+        if *c == T::ZERO {
+            *c = T::ZERO;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{exp, log};
+    use super::*;
+
+    #[test]
+    fn round_trips() {
+        for w in [[0.1f64, -0.2, 0.3], [3.0, 0.1, 0.0], [1e-9, 0.0, 2e-9]] {
+            let r = exp(&w);
+            let q = to_quat(&r, true);
+            let back = from_quat(&q).unwrap();
+            for i in 0..3 {
+                for j in 0..3 {
+                    assert!((back[i][j] - r[i][j]).abs() < 4.0 * f64::EPSILON);
+                }
+            }
+            let v = rotvec_from_quat(&q).unwrap();
+            let l = log(&r);
+            for i in 0..3 {
+                assert!((v[i] - l[i]).abs() <= 4.0 * f64::EPSILON * 3.2);
+            }
+            let q2 = quat_from_rotvec(&w);
+            for i in 0..4 {
+                assert!((q2[i] - q[i]).abs() < 4.0 * f64::EPSILON);
+            }
+        }
+    }
+
+    #[test]
+    fn non_canonical_has_largest_positive() {
+        let r = exp(&[0.0f64, 0.0, 3.0]);
+        let q = to_quat(&r, false);
+        assert!(q[3] > 0.9);
+        let q = to_quat(&exp(&[0.0f64, 0.0, -3.0]), false);
+        assert!(q[3] > 0.9 && q[0] < 0.0);
+    }
+
+    #[test]
+    fn huge_and_tiny_quaternions() {
+        let big = from_quat(&[f64::MAX, f64::MAX, 0.0, 0.0]).unwrap();
+        let small = from_quat(&[5e-324f64, 5e-324, 0.0, 0.0]).unwrap();
+        assert_eq!(big, small);
+        assert!((big[1][2] + 1.0).abs() < 4.0 * f64::EPSILON);
+        assert!(from_quat(&[f64::NAN, 1.0, 0.0, 0.0]).unwrap()[0][0].is_nan());
+    }
+}
