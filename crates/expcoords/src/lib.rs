@@ -29,7 +29,6 @@
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
-mod lanes;
 mod poly;
 mod real;
 pub mod so3;

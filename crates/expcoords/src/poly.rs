@@ -7,7 +7,6 @@
 //! mpmath oracle by the Python suite).
 
 use crate::Real;
-use crate::lanes::Lanes;
 
 /// Per-type coefficient tables (the `Real` impls point their hidden constants here).
 pub(crate) mod f64c {
@@ -78,36 +77,33 @@ pub(crate) mod f32c {
 }
 
 #[inline(always)]
-fn horner<T: Real, V: Lanes<T>>(u: V, c: &[T]) -> V {
-    let mut acc = V::splat(c[0]);
+fn horner<T: Real>(u: T, c: &[T]) -> T {
+    let mut acc = c[0];
     for &k in &c[1..] {
-        acc = acc * u + V::splat(k);
+        acc = acc * u + k;
     }
     acc
 }
 
-/// (sin h, cos h) for 0 ≤ h ≤ [`PolyCoeffs::SINCOS_MAX`] (the caller checks the range).
+/// (sin h, cos h) for 0 ≤ h ≤ [`Real::SINCOS_MAX`] (the caller checks the range).
 ///
 /// k = ⌊2h/π + 1/2⌋, r = h − k·π/2 by Cody–Waite (exact), then the quadrant of k picks ±sin r,
-/// ±cos r.
+/// ±cos r. Branch-free (the `if`s are selects), so a loop of it vectorises.
 #[inline(always)]
-pub(crate) fn sincos<T: Real, V: Lanes<T>>(h: V) -> (V, V) {
-    let one = V::splat(T::ONE);
-    let half = V::splat(T::HALF);
-    let k = (h * V::splat(T::FRAC_2_PI) + half).floor_l();
-    let r = ((h - k * V::splat(T::PIO2[0])) - k * V::splat(T::PIO2[1])) - k * V::splat(T::PIO2[2]);
+pub(crate) fn sincos<T: Real>(h: T) -> (T, T) {
+    let (one, half, two) = (T::ONE, T::HALF, T::TWO);
+    let k = (h * T::FRAC_2_PI + half).floor();
+    let r = ((h - k * T::PIO2[0]) - k * T::PIO2[1]) - k * T::PIO2[2];
     let u = r * r;
     let s = r + r * u * horner(u, T::SIN);
     let c = (one - half * u) + u * u * horner(u, T::COS);
     // Quadrant q = k mod 4 ∈ {0, 1, 2, 3}: sin h = (s, c, −s, −c)[q], cos h = (c, −s, −c, s)[q].
-    let quarter = V::splat(T::HALF * T::HALF);
-    let q = k - V::splat(T::TWO + T::TWO) * (k * quarter).floor_l();
-    let odd = q - V::splat(T::TWO) * (q * half).floor_l(); // 0 or 1
-    let (sin_r, cos_r) = (odd.eq_select(one, c, s), odd.eq_select(one, s, c));
-    let neg_sin = q.lt_select(V::splat(T::TWO), one, -one); // − for q ∈ {2, 3}
-    // − for q ∈ {1, 2}, i.e. (q − 3/2)² < 1.
-    let d = q - V::splat(T::ONE + T::HALF);
-    let neg_cos = (d * d).lt_select(one, -one, one);
+    let q = k - (two + two) * (k * (half * half)).floor();
+    let odd = q - two * (q * half).floor(); // 0 or 1
+    let (sin_r, cos_r) = if odd == one { (c, s) } else { (s, c) };
+    let neg_sin = if q < two { one } else { -one }; // − for q ∈ {2, 3}
+    let d = q - (one + half); // − for q ∈ {1, 2}, i.e. (q − 3/2)² < 1
+    let neg_cos = if d * d < one { -one } else { one };
     (sin_r * neg_sin, cos_r * neg_cos)
 }
 
@@ -115,29 +111,31 @@ pub(crate) fn sincos<T: Real, V: Lanes<T>>(h: V) -> (V, V) {
 ///
 /// With a = min/max ∈ [0, 1]: above tan(π/8), atan a = π/4 + atan((a − 1)/(a + 1)); then the
 /// polynomial; then π/2 − · when y > x. The π/4 and π/2 constants are added as hi + lo.
+/// Branch-free.
 #[inline(always)]
-pub(crate) fn atan2_pos<T: Real, V: Lanes<T>>(y: V, x: V) -> V {
-    let one = V::splat(T::ONE);
-    let zero = V::splat(T::ZERO);
-    let swap = x.lt_select(y, one, zero); // y > x
-    let (num, den) = (swap.eq_select(one, x, y), swap.eq_select(one, y, x));
-    let a = num / den;
-    let big = V::splat(T::TAN_PI_8).lt_select(a, one, zero);
-    let b = big.eq_select(one, (a - one) / (a + one), a);
+pub(crate) fn atan2_pos<T: Real>(y: T, x: T) -> T {
+    let one = T::ONE;
+    let swap = x < y;
+    let a = if swap { x / y } else { y / x };
+    let big = T::TAN_PI_8 < a;
+    let b = if big { (a - one) / (a + one) } else { a };
     let u = b * b;
     let p = b + b * u * horner(u, T::ATAN);
-    let psi = big.eq_select(one, V::splat(T::PIO4[0]) + (p + V::splat(T::PIO4[1])), p);
-    swap.eq_select(
-        one,
-        (V::splat(T::PIO2_HILO[0]) - psi) + V::splat(T::PIO2_HILO[1]),
-        psi,
-    )
+    let psi = if big {
+        T::PIO4[0] + (p + T::PIO4[1])
+    } else {
+        p
+    };
+    if swap {
+        (T::PIO2_HILO[0] - psi) + T::PIO2_HILO[1]
+    } else {
+        psi
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lanes::{LANES, Pack};
 
     fn ulps(a: f64, b: f64) -> f64 {
         (a - b).abs() / (b.abs().max(f64::MIN_POSITIVE) * f64::EPSILON)
@@ -150,7 +148,7 @@ mod tests {
         while h < f64::SINCOS_MAX {
             for k in 0..64 {
                 let x = h * (1.0 + k as f64 / 64.0);
-                let (s, c) = sincos::<f64, f64>(x);
+                let (s, c) = sincos::<f64>(x);
                 // Compare in absolute terms near zeros of sin/cos (|value| < 1e-3: 2 ulp of 1).
                 let (ls, lc) = x.sin_cos();
                 let es = if ls.abs() < 1e-3 {
@@ -178,7 +176,7 @@ mod tests {
             if x > f32::SINCOS_MAX {
                 break;
             }
-            let (s, c) = sincos::<f32, f32>(x);
+            let (s, c) = sincos::<f32>(x);
             let (ls, lc) = f64::from(x).sin_cos();
             let es = (f64::from(s) - ls).abs() / (ls.abs().max(1e-3) * f64::from(f32::EPSILON));
             let ec = (f64::from(c) - lc).abs() / (lc.abs().max(1e-3) * f64::from(f32::EPSILON));
@@ -200,10 +198,10 @@ mod tests {
                 if x <= 0.0 {
                     continue;
                 }
-                let a = atan2_pos::<f64, f64>(y, x);
+                let a = atan2_pos::<f64>(y, x);
                 let e = y.atan2(x);
                 worst = worst.max((a - e).abs() / (e.abs().max(f64::MIN_POSITIVE) * f64::EPSILON));
-                let a32 = atan2_pos::<f32, f32>(y as f32, x as f32);
+                let a32 = atan2_pos::<f32>(y as f32, x as f32);
                 let e32 = (y as f32 as f64).atan2(x as f32 as f64);
                 let r =
                     (f64::from(a32) - e32).abs() / (e32.abs().max(1e-30) * f64::from(f32::EPSILON));
@@ -213,16 +211,5 @@ mod tests {
         assert!(worst <= 2.0, "{worst}");
         // f32 includes the final rounding to f32 and the π/4 cancellation just above tan(π/8).
         assert!(f32_worst <= 2.0, "{f32_worst}");
-    }
-
-    #[test]
-    fn pack_equals_scalar_bitwise() {
-        let xs: [f64; LANES] = core::array::from_fn(|i| 0.3 + 1234.5 * i as f64);
-        let (s, c) = sincos::<f64, Pack<f64>>(Pack(xs));
-        for (i, &x) in xs.iter().enumerate() {
-            let (s1, c1) = sincos::<f64, f64>(x);
-            assert_eq!(s.0[i].to_bits(), s1.to_bits());
-            assert_eq!(c.0[i].to_bits(), c1.to_bits());
-        }
     }
 }

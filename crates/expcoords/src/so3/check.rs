@@ -2,7 +2,6 @@
 
 use super::{Invalid, Mat3, Vec3, log};
 use crate::Real;
-use crate::lanes::{Lanes, max};
 
 /// How far a matrix is from SO(3).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -29,24 +28,23 @@ pub fn diagnostics<T: Real>(r: &Mat3<T>) -> Diagnostics<T> {
             det: T::NAN,
         };
     }
-    let (defect, det) = defect_det::<T, T>(r);
+    let (defect, det) = defect_det(r);
     Diagnostics { defect, det }
 }
 
 /// max|RᵀR − I| and det R (columns c: the six distinct entries of the Gram matrix, and
-/// c₀·(c₁ × c₂)); one text for one element and for a block. Finite input.
+/// c₀·(c₁ × c₂)), branch-free for the batch kernel. Finite input.
 #[inline(always)]
-pub(crate) fn defect_det<T: Real, V: Lanes<T>>(r: &[[V; 3]; 3]) -> (V, V) {
+pub(crate) fn defect_det<T: Real>(r: &Mat3<T>) -> (T, T) {
     let col = |j: usize| [r[0][j], r[1][j], r[2][j]];
-    let dot = |a: &[V; 3], b: &[V; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let dot = |a: &Vec3<T>, b: &Vec3<T>| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let c = [col(0), col(1), col(2)];
-    let one = V::splat(T::ONE);
-    let mut defect = V::splat(T::ZERO);
+    let mut defect = T::ZERO;
     for i in 0..3 {
         for j in i..3 {
             let g = dot(&c[i], &c[j]);
-            let e = if i == j { g - one } else { g };
-            defect = max(defect, e.abs_l());
+            let e = (if i == j { g - T::ONE } else { g }).abs();
+            defect = if defect < e { e } else { defect };
         }
     }
     let cross = [

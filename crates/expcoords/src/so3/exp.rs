@@ -2,7 +2,6 @@
 
 use super::{Mat3, Vec3, quat};
 use crate::Real;
-use crate::lanes::Lanes;
 use crate::poly;
 
 /// The rotation `exp(hat(w))`: by Rodrigues, R = I + A·W + B·W² with W = hat(w), θ = |w|,
@@ -28,7 +27,7 @@ use crate::poly;
 /// ```
 #[inline]
 pub fn exp<T: Real>(w: &Vec3<T>) -> Mat3<T> {
-    let (r, t) = fast::<T, T>(w[0], w[1], w[2]);
+    let (r, t) = fast(w[0], w[1], w[2]);
     if in_fast_range(t) { r } else { slow(w) }
 }
 
@@ -39,12 +38,12 @@ pub(crate) fn in_fast_range<T: Real>(t: T) -> bool {
     t >= T::EXP_SERIES_MAX && t * T::HALF <= T::SINCOS_MAX
 }
 
-/// The half-angle form with the vectorisable polynomial sin/cos (valid where
-/// [`in_fast_range`]); also returns θ for that test. One text for one element and for a block.
+/// The half-angle form with the polynomial sin/cos (valid where [`in_fast_range`]); also
+/// returns θ for that test. Branch-free, so the batch kernel's loop over it vectorises.
 #[inline(always)]
-pub(crate) fn fast<T: Real, V: Lanes<T>>(x: V, y: V, z: V) -> ([[V; 3]; 3], V) {
-    let t = (x * x + y * y + z * z).sqrt_l();
-    let (sh, ch) = poly::sincos::<T, V>(t * V::splat(T::HALF));
+pub(crate) fn fast<T: Real>(x: T, y: T, z: T) -> (Mat3<T>, T) {
+    let t = (x * x + y * y + z * z).sqrt();
+    let (sh, ch) = poly::sincos(t * T::HALF);
     let k = sh / t;
     (quat::matrix(ch, k * x, k * y, k * z), t)
 }

@@ -1,9 +1,10 @@
 //! Vectorised batch kernels with run-time CPU dispatch (internal).
 //!
-//! Each kernel runs the single-element text of `exp.rs`/`log.rs`/`check.rs` on blocks of
-//! [`LANES`] elements ([`Pack`]), then recomputes with the scalar function the few lanes outside
-//! the fast path (tiny, huge, non-finite, half-turn ties). The results are therefore bitwise
-//! those of the single-element functions. On x86-64 with AVX2 (detected at run time, so one
+//! Each kernel runs the branch-free fast path of `exp.rs`/`log.rs`/`check.rs` in a loop over
+//! blocks of [`LANES`] elements laid out as structure-of-arrays (the loop the compiler turns
+//! into SIMD instructions), then recomputes with the scalar function the few lanes outside the
+//! fast path (tiny, huge, non-finite, half-turn ties). The single-element functions run the
+//! same fast path, so the results are bitwise those of the single-element functions. On x86-64 with AVX2 (detected at run time, so one
 //! portable build is fast everywhere) the same code is compiled a second time for AVX2; Rust
 //! never contracts to FMA, so both builds round identically.
 
@@ -11,18 +12,36 @@
 
 use super::{Check, Invalid, Mat3, Vec3, check, exp, log};
 use crate::Real;
-use crate::lanes::{LANES, Pack, lane};
+
+/// Elements per block: 8 (two AVX2 registers of f64, one of f32).
+const LANES: usize = 8;
 
 #[inline(always)]
 fn exp_blocks<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) {
     let mut wc = w.chunks_exact(LANES);
     let mut oc = out.chunks_exact_mut(LANES);
     for (wi, oi) in (&mut wc).zip(&mut oc) {
-        let col = |k: usize| Pack(core::array::from_fn(|i| wi[i][k]));
-        let (r, t) = exp::fast::<T, Pack<T>>(col(0), col(1), col(2));
+        // Structure of arrays: the loop over lanes is what the compiler vectorises.
+        let (mut x, mut y, mut z) = ([T::ZERO; LANES], [T::ZERO; LANES], [T::ZERO; LANES]);
         for i in 0..LANES {
-            oi[i] = if exp::in_fast_range(t.0[i]) {
-                lane(&r, i)
+            x[i] = wi[i][0];
+            y[i] = wi[i][1];
+            z[i] = wi[i][2];
+        }
+        let mut r = [[[T::ZERO; LANES]; 3]; 3];
+        let mut t = [T::ZERO; LANES];
+        for i in 0..LANES {
+            let (m, ti) = exp::fast(x[i], y[i], z[i]);
+            for a in 0..3 {
+                for b in 0..3 {
+                    r[a][b][i] = m[a][b];
+                }
+            }
+            t[i] = ti;
+        }
+        for i in 0..LANES {
+            oi[i] = if exp::in_fast_range(t[i]) {
+                core::array::from_fn(|a| core::array::from_fn(|b| r[a][b][i]))
             } else {
                 exp::slow(&wi[i])
             };
@@ -62,18 +81,37 @@ fn log_blocks<T: Real>(
     let mut oc = out.chunks_exact_mut(LANES);
     let mut base = 0;
     for (ri, oi) in (&mut rc).zip(&mut oc) {
-        let m: [[Pack<T>; 3]; 3] = core::array::from_fn(|a| {
-            core::array::from_fn(|b| Pack(core::array::from_fn(|i| ri[i][a][b])))
-        });
-        let (w, qw, size) = log::fast::<T, Pack<T>>(&m);
-        let dd = tol.map(|_| check::defect_det::<T, Pack<T>>(&m));
+        // Structure of arrays: the loops over lanes are what the compiler vectorises.
+        let mut m = [[[T::ZERO; LANES]; 3]; 3];
         for i in 0..LANES {
-            let fast = [w[0].0[i], w[1].0[i], w[2].0[i]];
-            let ok = log::in_fast_range(qw.0[i], size.0[i]);
-            let c = match (tol, dd) {
-                (Some(t), Some((d, e))) => Some((d.0[i], e.0[i], t)),
-                _ => None,
-            };
+            for a in 0..3 {
+                for b in 0..3 {
+                    m[a][b][i] = ri[i][a][b];
+                }
+            }
+        }
+        let mut w = [[T::ZERO; LANES]; 3];
+        let (mut qw, mut size) = ([T::ZERO; LANES], [T::ZERO; LANES]);
+        for i in 0..LANES {
+            let e: Mat3<T> = core::array::from_fn(|a| core::array::from_fn(|b| m[a][b][i]));
+            let (wi, q, s) = log::fast(&e);
+            for k in 0..3 {
+                w[k][i] = wi[k];
+            }
+            qw[i] = q;
+            size[i] = s;
+        }
+        let (mut defect, mut det) = ([T::ZERO; LANES], [T::ZERO; LANES]);
+        if tol.is_some() {
+            for i in 0..LANES {
+                let e: Mat3<T> = core::array::from_fn(|a| core::array::from_fn(|b| m[a][b][i]));
+                (defect[i], det[i]) = check::defect_det(&e);
+            }
+        }
+        for i in 0..LANES {
+            let fast = [w[0][i], w[1][i], w[2][i]];
+            let ok = log::in_fast_range(qw[i], size[i]);
+            let c = tol.map(|t| (defect[i], det[i], t));
             oi[i] = log_element(&ri[i], fast, ok, c).map_err(|e| (base + i, e))?;
         }
         base += LANES;

@@ -3,7 +3,6 @@
 use super::norm::norm3;
 use super::{Mat3, Vec3, quat};
 use crate::Real;
-use crate::lanes::Lanes;
 use crate::poly;
 
 /// The principal exponential coordinates of `r`: the w with |w| ∈ [0, π] and exp(hat(w)) = r
@@ -32,7 +31,7 @@ use crate::poly;
 /// ```
 #[inline]
 pub fn log<T: Real>(r: &Mat3<T>) -> Vec3<T> {
-    let (w, qw, size) = fast::<T, T>(r);
+    let (w, qw, size) = fast(r);
     if in_fast_range(qw, size) { w } else { slow(r) }
 }
 
@@ -45,12 +44,12 @@ pub(crate) fn in_fast_range<T: Real>(qw: T, size: T) -> bool {
 
 /// Shepperd's quaternion with branch-free pivot selection, θ = 2·atan2(|v|, q_w) by the
 /// polynomial atan, and the series of θ/|v| below [`Real::LOG_SERIES_MAX`]. Returns
-/// (w, q_w, Σ|rᵢⱼ|); valid where [`in_fast_range`]. One text for one element and a block.
+/// (w, q_w, Σ|rᵢⱼ|); valid where [`in_fast_range`]. Branch-free, so the batch kernel's loop
+/// over it vectorises.
 #[inline(always)]
-pub(crate) fn fast<T: Real, V: Lanes<T>>(r: &[[V; 3]; 3]) -> ([V; 3], V, V) {
-    let one = V::splat(T::ONE);
-    let zero = V::splat(T::ZERO);
-    let size = r.iter().flatten().fold(zero, |s, &x| s + x.abs_l());
+pub(crate) fn fast<T: Real>(r: &Mat3<T>) -> (Vec3<T>, T, T) {
+    let one = T::ONE;
+    let size = r.iter().flatten().fold(T::ZERO, |s, &x| s + x.abs());
     let d0 = ((one + r[0][0]) + r[1][1]) + r[2][2];
     let d1 = ((one + r[0][0]) - r[1][1]) - r[2][2];
     let d2 = ((one - r[0][0]) + r[1][1]) - r[2][2];
@@ -66,19 +65,23 @@ pub(crate) fn fast<T: Real, V: Lanes<T>>(r: &[[V; 3]; 3]) -> ([V; 3], V, V) {
         (d2, [s02, a10, d2, a21]),
         (d3, [s10, a02, a21, d3]),
     ] {
-        let take = best.lt_select(d, one, zero);
+        let take = best < d;
         for k in 0..4 {
-            q[k] = take.eq_select(one, cand[k], q[k]);
+            q[k] = if take { cand[k] } else { q[k] };
         }
-        best = take.eq_select(one, d, best);
+        best = if take { d } else { best };
     }
-    let sign = q[0].lt_select(zero, -one, one);
+    let sign = if q[0] < T::ZERO { -one } else { one };
     let (qw, v) = (q[0] * sign, [q[1] * sign, q[2] * sign, q[3] * sign]);
-    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt_l();
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     let ratio = n / qw;
-    let series = V::splat(T::TWO) / qw * (one - ratio * ratio / V::splat(T::from_f64(3.0)));
-    let atan = V::splat(T::TWO) * poly::atan2_pos::<T, V>(n, qw) / n;
-    let f = ratio.lt_select(V::splat(T::LOG_SERIES_MAX), series, atan);
+    let series = T::TWO / qw * (one - ratio * ratio / T::from_f64(3.0));
+    let atan = T::TWO * poly::atan2_pos(n, qw) / n;
+    let f = if ratio < T::LOG_SERIES_MAX {
+        series
+    } else {
+        atan
+    };
     ([f * v[0], f * v[1], f * v[2]], qw, size)
 }
 

@@ -2,7 +2,6 @@
 
 use super::Mat3;
 use crate::Real;
-use crate::lanes::Lanes;
 
 /// The rotation matrix of the unit quaternion (w, x, y, z):
 /// R = I + 2w·hat(v) + 2·hat(v)², written entrywise (Solà et al. 2018, eq. 115).
@@ -12,9 +11,9 @@ use crate::lanes::Lanes;
 /// the rounding of the entries. The order of operations makes `matrix(w, −v) == matrix(w, v)ᵀ`
 /// bitwise.
 #[inline(always)]
-pub(crate) fn matrix<T: Real, V: Lanes<T>>(w: V, x: V, y: V, z: V) -> [[V; 3]; 3] {
-    let one = V::splat(T::ONE);
-    let two = V::splat(T::TWO) / (((w * w + x * x) + y * y) + z * z);
+pub(crate) fn matrix<T: Real>(w: T, x: T, y: T, z: T) -> Mat3<T> {
+    let one = T::ONE;
+    let two = T::TWO / (((w * w + x * x) + y * y) + z * z);
     let (xx, yy, zz) = (x * x, y * y, z * z);
     let (xy, xz, yz) = (x * y, x * z, y * z);
     let (wx, wy, wz) = (w * x, w * y, w * z);
