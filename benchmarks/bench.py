@@ -139,9 +139,58 @@ class Bench:
         if np.asarray(so3.exp(w)).dtype != np.float32 or np.asarray(so3.log(r)).dtype != np.float32:
             raise SystemExit("expcoords did not keep float32 as float32")
         none = "no scipy counterpart (float64 only)"
+        out_r, out_w = np.empty_like(r), np.empty_like(w)
         return [
             Row("exp", "f32", n, self.t(lambda: so3.exp(w), n), None, none),
+            Row("exp, out=", "f32", n, self.t(lambda: so3.exp(w, out=out_r), n), None, none),
             Row("log", "f32", n, self.t(lambda: so3.log(r), n), None, none),
+            Row("log, out=", "f32", n, self.t(lambda: so3.log(r, out=out_w), n), None, none),
+        ]
+
+    def others(self, n: int) -> list[Row]:
+        """Jacobians and group operations, for comparison with exp (scipy objects prebuilt)."""
+        w, r = inputs(n, np.float64)
+        v = np.asarray(np.random.default_rng(1).standard_normal((n, 3)))
+        sp_compose = sp_act = None
+        if self.have_scipy:
+            a, b = Rotation.from_matrix(r), Rotation.from_matrix(r[::-1])
+            sp_compose = self.t(lambda: a * b, n)
+            sp_act = self.t(lambda: a.apply(v), n)
+        r2 = np.ascontiguousarray(r[::-1])
+        return [
+            Row("left_jacobian", "f64", n, self.t(lambda: so3.left_jacobian(w), n), None, "—"),
+            Row(
+                "left_jacobian_inv",
+                "f64",
+                n,
+                self.t(lambda: so3.left_jacobian_inv(w), n),
+                None,
+                "—",
+            ),
+            Row(
+                "right_jacobian_apply",
+                "f64",
+                n,
+                self.t(lambda: so3.right_jacobian_apply(w, v), n),
+                None,
+                "J_r(w) v without the matrix",
+            ),
+            Row(
+                "compose",
+                "f64",
+                n,
+                self.t(lambda: so3.compose(r, r2), n),
+                sp_compose,
+                "scipy: Rotation * Rotation (prebuilt)",
+            ),
+            Row(
+                "act",
+                "f64",
+                n,
+                self.t(lambda: so3.act(r, v), n),
+                sp_act,
+                "scipy: Rotation.apply (prebuilt)",
+            ),
         ]
 
     def agreement(self, n: int) -> str:
@@ -163,6 +212,7 @@ def run(quick: bool, repeat: int) -> tuple[list[Row], list[str]]:
     for n in sizes:
         rows += bench.batch(n)
     rows += bench.float32(sizes[-1])
+    rows += bench.others(sizes[-1])
     checks = [c for c in (bench.agreement(sizes[-1]),) if c]
     return rows, checks
 

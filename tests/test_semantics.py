@@ -2,7 +2,9 @@
 
 Every public function of so3 has a row in CASES (functions with modes, e.g. log's ``check``, get
 one row per mode); ``test_every_public_function_is_in_the_table`` fails as soon as ``so3.__all__``
-grows a function the table does not know, so no function escapes these tests.
+grows a function the table does not know, so no function escapes these tests. The few that do
+not fit the table's model (``random``, ``from_scipy``, ``to_scipy``) are listed, with the reason,
+in ``NOT_IN_TABLE`` and have dedicated tests at the end of this file.
 
 Conventions: results are compared *bitwise* (same dtype, shape and bytes) with the result of the
 same call on a C-contiguous, native-endian copy of the same values. All warnings are errors here.
@@ -277,6 +279,112 @@ def bool_vector_pairs(rng, batch):
     return bool_vectors(rng, batch)[0], bool_vectors(rng, batch)[0]
 
 
+# the rotation toolkit: quaternions, rotation pairs, slerp's t, groups for mean ---------------
+
+Q = (4,)
+_QUAT_SPECIALS64 = [
+    (0.0, 0.0, 0.0, 1.0),
+    (0.0, 0.0, 0.0, -1.0),
+    (1.0, 0.0, 0.0, 0.0),  # half turns (w == 0): log's π-tie rule
+    (0.0, -1.0, 0.0, 0.0),
+    (0.0, 0.0, 2.0, 0.0),
+    (0.5, -0.5, 0.5, 0.5),
+    (1.0, 2.0, 3.0, 4.0),
+    (-1.0, -2.0, -3.0, -4.0),  # w < 0: the same rotation as −q
+    (1e-9, 0.0, 0.0, 1.0),
+    (5e-324, 0.0, 0.0, 0.0),
+    (1e-300, -1e-300, 0.0, 1e-300),
+    (1e300, -1e300, 1e300, 1e300),
+    (1e154, 1e154, 1e154, -1e154),
+    (0.0, 3.0, -4.0, 1e-12),
+]
+# float32 pool: every quaternion stays non-zero in float16 too (test_float16 casts it)
+_QUAT_SPECIALS32 = [q for q in _QUAT_SPECIALS64 if 1e-4 <= max(map(abs, q)) < 1e38] + [
+    (1e-4, 0.0, -1e-4, 0.0),
+    (float(np.float32(0.5)), 0.0, 0.0, float(np.float32(-0.5))),
+]
+
+
+def quats(rng: np.random.Generator, batch: tuple[int, ...], dtype: Any = np.float64):
+    specials = np.array(_QUAT_SPECIALS32 if dtype == np.float32 else _QUAT_SPECIALS64)
+    random = rng.normal(size=(16, 4)) * rng.uniform(0.1, 4.0, size=(16, 1))
+    return _cycle_fill(specials, random, batch).astype(dtype)
+
+
+def int_quats(rng, batch, dtype):
+    q = rng.integers(-3, 4, size=(*batch, 4))
+    q[..., 3] = np.where(np.any(q != 0, axis=-1), q[..., 3], 1)  # never the zero quaternion
+    return (q.astype(dtype),)
+
+
+def bool_quats(rng, batch):
+    q = rng.integers(0, 2, size=(*batch, 4)).astype(bool)
+    q[..., 0] = True
+    return (q,)
+
+
+def rotation_pairs(rng, batch, dtype=np.float64):
+    """(R1, R2): unrelated pairs, pairs π − 1e-9 apart, and equal pairs, in turn."""
+    R1 = rotations(rng, batch)
+    other = rotations(rng, (*batch, 2))[..., 1, :, :]
+    near_pi = R1 @ rodrigues(np.array([0.0, PI - 1e-9, 0.0]))
+    k = (np.arange(math.prod(batch)) % 3).reshape(batch)[..., None, None]
+    R2 = np.where(k == 0, other, np.where(k == 1, near_pi, R1))
+    return R1.astype(dtype), R2.astype(dtype)
+
+
+def int_rotation_pairs(rng, batch, dtype):
+    return int_rotations(rng, batch, dtype)[0], int_rotations(rng, batch, dtype)[0]
+
+
+def bool_rotation_pairs(rng, batch):
+    return bool_rotations(rng, batch)[0], bool_rotations(rng, batch)[0]
+
+
+def matrix_pairs(rng, batch, dtype=np.float64):
+    return matrices(rng, batch, dtype), matrices(rng, (*batch, 2), dtype)[..., 1, :, :]
+
+
+def int_matrix_pairs(rng, batch, dtype):
+    return int_matrices(rng, batch, dtype)[0], int_matrices(rng, batch, dtype)[0]
+
+
+def bool_matrix_pairs(rng, batch):
+    return bool_matrices(rng, batch)[0], bool_matrices(rng, batch)[0]
+
+
+_T_SPECIALS = np.array([0.0, 1.0, 0.5, 0.25, -0.5, 1.5, 2.0, 1e-9, 1.0 - 1e-9])
+
+
+def slerp_inputs(rng, batch, dtype=np.float64):
+    R1, R2 = rotation_pairs(rng, batch, dtype)
+    t = _cycle_fill(_T_SPECIALS, rng.uniform(-1.0, 2.0, size=8), batch)
+    return R1, R2, t.astype(dtype)
+
+
+def int_slerp_inputs(rng, batch, dtype):
+    R1, R2 = int_rotation_pairs(rng, batch, dtype)
+    return R1, R2, rng.integers(-1, 3, size=batch).astype(dtype)
+
+
+def bool_slerp_inputs(rng, batch):
+    R1, R2 = bool_rotation_pairs(rng, batch)
+    return R1, R2, rng.integers(0, 2, size=batch).astype(bool)
+
+
+def rotation_groups(rng, batch, dtype=np.float64):
+    """mean's rows treat a group of SEQ rotations (..., SEQ, 3, 3) as one element."""
+    return rotations(rng, (*batch, SEQ), dtype)
+
+
+def int_rotation_groups(rng, batch, dtype):
+    return int_rotations(rng, (*batch, SEQ), dtype)
+
+
+def bool_rotation_groups(rng, batch):
+    return bool_rotations(rng, (*batch, SEQ))
+
+
 # ============================================================================================
 # the table
 
@@ -291,10 +399,13 @@ class Case:
     make: Callable[..., Any]  # (rng, batch, dtype) -> float inputs
     make_int: Callable[..., tuple[np.ndarray, ...]]
     make_bool: Callable[..., tuple[np.ndarray, ...]]
-    nonfinite: str  # what a NaN/Inf element gives: "nan" | "nonfinite" | "false"
+    # what a NaN/Inf element gives: "nan" | "nonfinite" | "false" | "inf-is-limit" (NaN gives
+    # NaN, ±Inf a finite value: from_gibbs, where an infinite g is the θ = π limit)
+    nonfinite: str
     kwargs: tuple[tuple[str, Any], ...] = ()
     svd: bool = False  # may reach an SVD: non-finite checks run in a subprocess
     int_args: tuple[int, ...] = ()  # arguments that are integers (log_branch's k)
+    lead: tuple[Any, ...] = ()  # non-array positional arguments before the arrays (seq)
 
     @property
     def fn(self) -> Callable[..., Any]:
@@ -312,7 +423,7 @@ class Case:
         return tuple(a if i in self.int_args else a.astype(dtype) for i, a in enumerate(x))
 
     def __call__(self, *args: Any, **kw: Any) -> tuple[Any, ...]:
-        r = self.fn(*args, **dict(self.kwargs), **kw)
+        r = self.fn(*self.lead, *args, **dict(self.kwargs), **kw)
         return r if isinstance(r, tuple) else (r,)
 
 
@@ -512,6 +623,228 @@ CASES += [
         "right_jacobian_inv_apply",
     )
 ]
+# the rotation toolkit ------------------------------------------------------------------------
+_TWO_ROT = dict(make=rotation_pairs, make_int=int_rotation_pairs, make_bool=bool_rotation_pairs)
+_ROT = dict(make=rotations, make_int=int_rotations, make_bool=bool_rotations)
+_MAT = dict(make=matrices, make_int=int_matrices, make_bool=bool_matrices)
+_VEC = dict(make=vectors, make_int=int_vectors, make_bool=bool_vectors)
+_QUAT = dict(make=quats, make_int=int_quats, make_bool=bool_quats)
+_ROT_VEC = dict(
+    make=rotations_and_refs, make_int=int_rotations_and_refs, make_bool=bool_rotations_and_refs
+)
+CASES += [
+    Case("compose", "compose", ("R1", "R2"), (M, M), ((M, "f"),), **_TWO_ROT, nonfinite="nan"),
+    Case("inverse", "inverse", ("R",), (M,), ((M, "f"),), **_ROT, nonfinite="nan"),
+    Case("adjoint", "adjoint", ("R",), (M,), ((M, "f"),), **_ROT, nonfinite="nan"),
+    Case("act", "act", ("R", "v"), (M, V), ((V, "f"),), **_ROT_VEC, nonfinite="nan"),
+    Case("plus", "plus", ("R", "w"), (M, V), ((M, "f"),), **_ROT_VEC, nonfinite="nan"),
+    Case("minus", "minus", ("R1", "R2"), (M, M), ((V, "f"),), **_TWO_ROT, nonfinite="nan"),
+    Case(
+        "minus[none]",
+        "minus",
+        ("R1", "R2"),
+        (M, M),
+        ((V, "f"),),
+        make=matrix_pairs,
+        make_int=int_matrix_pairs,
+        make_bool=bool_matrix_pairs,
+        nonfinite="nan",
+        kwargs=(("check", "none"),),
+    ),
+    Case(
+        "minus[project]",
+        "minus",
+        ("R1", "R2"),
+        (M, M),
+        ((V, "f"),),
+        make=matrix_pairs,
+        make_int=int_matrix_pairs,
+        make_bool=bool_matrix_pairs,
+        nonfinite="nan",
+        kwargs=(("check", "project"),),
+        svd=True,
+    ),
+    Case("distance", "distance", ("R1", "R2"), (M, M), ((A, "f"),), **_TWO_ROT, nonfinite="nan"),
+    Case(
+        "distance[project]",
+        "distance",
+        ("R1", "R2"),
+        (M, M),
+        ((A, "f"),),
+        make=matrix_pairs,
+        make_int=int_matrix_pairs,
+        make_bool=bool_matrix_pairs,
+        nonfinite="nan",
+        kwargs=(("check", "project"),),
+        svd=True,
+    ),
+    Case(
+        "slerp",
+        "slerp",
+        ("R1", "R2", "t"),
+        (M, M, A),
+        ((M, "f"),),
+        slerp_inputs,
+        int_slerp_inputs,
+        bool_slerp_inputs,
+        "nan",
+    ),
+    Case("to_quat", "to_quat", ("R",), (M,), ((Q, "f"),), **_ROT, nonfinite="nan"),
+    Case(
+        "to_quat[wxyz]",
+        "to_quat",
+        ("R",),
+        (M,),
+        ((Q, "f"),),
+        **_ROT,
+        nonfinite="nan",
+        kwargs=(("order", "wxyz"),),
+    ),
+    Case(
+        "to_quat[canonical=False]",
+        "to_quat",
+        ("R",),
+        (M,),
+        ((Q, "f"),),
+        **_ROT,
+        nonfinite="nan",
+        kwargs=(("canonical", False),),
+    ),
+    Case(
+        "to_quat[none]",
+        "to_quat",
+        ("R",),
+        (M,),
+        ((Q, "f"),),
+        **_MAT,
+        nonfinite="nan",
+        kwargs=(("check", "none"),),
+    ),
+    Case(
+        "to_quat[project,wxyz]",
+        "to_quat",
+        ("R",),
+        (M,),
+        ((Q, "f"),),
+        **_MAT,
+        nonfinite="nan",
+        kwargs=(("check", "project"), ("order", "wxyz")),
+        svd=True,
+    ),
+    Case("from_quat", "from_quat", ("q",), (Q,), ((M, "f"),), **_QUAT, nonfinite="nan"),
+    Case(
+        "from_quat[wxyz]",
+        "from_quat",
+        ("q",),
+        (Q,),
+        ((M, "f"),),
+        **_QUAT,
+        nonfinite="nan",
+        kwargs=(("order", "wxyz"),),
+    ),
+    Case(
+        "quat_from_rotvec",
+        "quat_from_rotvec",
+        ("w",),
+        (V,),
+        ((Q, "f"),),
+        **_VEC,
+        nonfinite="nan",
+    ),
+    Case(
+        "quat_from_rotvec[wxyz]",
+        "quat_from_rotvec",
+        ("w",),
+        (V,),
+        ((Q, "f"),),
+        **_VEC,
+        nonfinite="nan",
+        kwargs=(("order", "wxyz"),),
+    ),
+    Case(
+        "rotvec_from_quat",
+        "rotvec_from_quat",
+        ("q",),
+        (Q,),
+        ((V, "f"),),
+        **_QUAT,
+        nonfinite="nan",
+    ),
+    Case(
+        "rotvec_from_quat[wxyz]",
+        "rotvec_from_quat",
+        ("q",),
+        (Q,),
+        ((V, "f"),),
+        **_QUAT,
+        nonfinite="nan",
+        kwargs=(("order", "wxyz"),),
+    ),
+    Case("to_mrp", "to_mrp", ("R",), (M,), ((V, "f"),), **_ROT, nonfinite="nan"),
+    Case("from_mrp", "from_mrp", ("p",), (V,), ((M, "f"),), **_VEC, nonfinite="nan"),
+    Case("to_gibbs", "to_gibbs", ("R",), (M,), ((V, "f"),), **_ROT, nonfinite="nan"),
+    # ±inf components are the documented θ = π limit (a half turn), only NaN gives NaN
+    Case("from_gibbs", "from_gibbs", ("g",), (V,), ((M, "f"),), **_VEC, nonfinite="inf-is-limit"),
+    Case(
+        "mean",
+        "mean",
+        ("R",),
+        ((SEQ, 3, 3),),
+        ((M, "f"),),
+        rotation_groups,
+        int_rotation_groups,
+        bool_rotation_groups,
+        "nan",
+        svd=True,
+    ),
+    Case(
+        "mean[chordal,weights]",
+        "mean",
+        ("R",),
+        ((SEQ, 3, 3),),
+        ((M, "f"),),
+        rotation_groups,
+        int_rotation_groups,
+        bool_rotation_groups,
+        "nan",
+        kwargs=(("method", "chordal"), ("weights", (1.0, 2.0, 0.5, 3.0, 1.0))),
+        svd=True,
+    ),
+]
+CASES += [
+    Case(
+        f"to_euler[{seq}{',degrees' if deg else ''}]",
+        "to_euler",
+        ("R",),
+        (M,),
+        ((V, "f"),),
+        **_ROT,
+        nonfinite="nan",
+        kwargs=(("seq", seq), ("degrees", deg)),
+    )
+    for seq, deg in [("ZYX", False), ("xyz", True), ("ZXZ", False), ("yxy", False)]
+]
+CASES += [  # seq comes before the array: passed positionally through `lead`
+    Case(
+        f"from_euler[{seq}{',degrees' if deg else ''}]",
+        "from_euler",
+        ("angles",),
+        (V,),
+        ((M, "f"),),
+        **_VEC,
+        nonfinite="nan",
+        kwargs=(("degrees", deg),),
+        lead=(seq,),
+    )
+    for seq, deg in [("ZYX", False), ("xyz", True), ("ZXZ", False), ("yxy", False)]
+]
+# Public functions outside the table's model (arrays in, arrays out, element by element); each
+# has dedicated numpy-semantics tests below ("functions outside the table").
+NOT_IN_TABLE = {
+    "random": "takes a shape, an rng and a dtype, not arrays: see test_random_*",
+    "from_scipy": "takes a scipy Rotation object: see test_scipy_*",
+    "to_scipy": "returns a scipy Rotation object: see test_scipy_*",
+}
 CASE_BY_ID = {c.id: c for c in CASES}
 IN_PROCESS_CASES = [c for c in CASES if not c.svd]
 SPEC_FUNCTIONS = {
@@ -531,7 +864,7 @@ cases = pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
 
 def args_of(kind: str) -> list[tuple[Case, int]]:
     """(case, argument index) pairs whose argument has the given core: 'vec' / 'mat' / 'any'."""
-    want = {"vec": [V], "mat": [M], "array": [V, M]}.get(kind)
+    want = {"vec": [V], "mat": [M], "array": [V, M, Q]}.get(kind)
     return [(c, i) for c in CASES for i, core in enumerate(c.cores) if want is None or core in want]
 
 
@@ -608,7 +941,9 @@ def rng_for(*key: object) -> np.random.Generator:
 
 def test_every_public_function_is_in_the_table():
     public = set(so3.__all__)
-    missing = public - {c.name for c in CASES}
+    missing = public - {c.name for c in CASES} - set(NOT_IN_TABLE)
+    assert set(NOT_IN_TABLE) <= public, f"stale exclusions: {set(NOT_IN_TABLE) - public}"
+    assert not set(NOT_IN_TABLE) & {c.name for c in CASES}
     assert not missing, f"so3.__all__ has functions no semantics test covers: {sorted(missing)}"
     assert SPEC_FUNCTIONS <= public, f"spec functions not exported: {SPEC_FUNCTIONS - public}"
     for name in public:
@@ -767,8 +1102,19 @@ def test_float16_computes_in_float32(case):
     x32 = case.inputs(rng, (4,), np.float32)
     x32 = tuple(np.where(np.abs(a) < 6e4, a, 0.5) if a.dtype.kind == "f" else a for a in x32)
     x = case.cast(x32, np.float16)
-    got = case(*x)
-    ref = case(*case.cast(x, np.float32))
+    kw: dict[str, Any] = {}
+    try:
+        ref = case(*case.cast(x, np.float32))
+    except ValueError as e:
+        # float16-rounded rotations (defect ~1e-3) are not rotations at float32's tolerance
+        # (1e-4): float16 must fail the same way, and compute like float32 when unchecked
+        with pytest.raises(ValueError) as info:
+            case(*x)
+        assert str(info.value) == str(e)
+        assert "check" not in dict(case.kwargs), case.id
+        kw = {"check": "none"}
+        ref = case(*case.cast(x, np.float32), **kw)
+    got = case(*x, **kw)
     for g, (_, kind) in zip(got, case.outs, strict=True):
         _expect_dtype(g, kind, np.float32)
     assert_same_outputs(got, ref, f"{case.id} float16")
@@ -857,12 +1203,14 @@ def _expected_core_text(core: tuple[int, ...]) -> str:
 
 BAD_VEC_SHAPES = [(4,), (2,), (1,), (5, 4), (5, 2), (3, 1), (2, 3, 4), (0,)]
 BAD_MAT_SHAPES = [(3,), (9,), (3, 4), (4, 3), (2, 2), (5, 3), (5, 3, 4), (5, 4, 3), (3, 3, 1)]
+BAD_QUAT_SHAPES = [(3,), (5,), (1,), (5, 3), (4, 1), (2, 4, 3), (0,), (3, 3)]
+BAD_SHAPES = {V: BAD_VEC_SHAPES, M: BAD_MAT_SHAPES, Q: BAD_QUAT_SHAPES}
 
 
 def _wrong_shape_params():
     out = []
     for case, i in args_of("array"):
-        for shape in BAD_VEC_SHAPES if case.cores[i] == V else BAD_MAT_SHAPES:
+        for shape in BAD_SHAPES[case.cores[i]]:
             out.append(pytest.param(case, i, shape, id=f"{case.id}:{case.args[i]}:{shape}"))
     return out
 
@@ -879,7 +1227,7 @@ def test_wrong_trailing_shape_raises_value_error_naming_the_argument(case, i, sh
     assert f"`{name}`" in msg, f"argument name missing: {msg!r}"
     expected = _expected_core_text(case.cores[i])
     assert expected in msg, f"expected shape {expected} missing: {msg!r}"
-    if case.cores[i] == V:
+    if case.cores[i] in (V, Q):
         assert "(..., 3, 3)" not in msg, msg
     assert str(shape) in msg, f"actual shape {shape} missing: {msg!r}"
 
@@ -994,7 +1342,9 @@ def check_nonfinite_isolation(case_id: str) -> int:
                         for k in (0, 1, 3):
                             assert_same(np.asarray(g[k]), np.asarray(r[k]), what + f" elem {k}")
                         e = np.asarray(g[2])
-                        if case.nonfinite == "nan":
+                        if case.nonfinite == "inf-is-limit" and not np.isnan(bad):
+                            assert np.all(np.isfinite(e)), f"{what}: got {e}"
+                        elif case.nonfinite in ("nan", "inf-is-limit"):
                             assert np.all(np.isnan(e)), f"{what}: got {e}"
                         elif case.nonfinite == "false":
                             assert not e, f"{what}: got {e}"
@@ -1007,7 +1357,7 @@ def check_nonfinite_isolation(case_id: str) -> int:
             c if i in case.int_args else np.full_like(c, np.nan) for i, c in enumerate(clean)
         ]
         for g in case(*all_nan):
-            if case.nonfinite == "nan":
+            if case.nonfinite in ("nan", "inf-is-limit"):
                 assert np.all(np.isnan(g)), f"{case.id}: all-NaN input gave {g}"
             elif case.nonfinite == "false":
                 assert not np.any(g)
@@ -1573,3 +1923,430 @@ def test_equivalent_semantics():
     with pytest.raises(ValueError, match=r"(?i)broadcast"):
         so3.equivalent(np.zeros((4, 3)), np.zeros((5, 3)))
     assert not so3.equivalent([np.nan, 0.0, 0.0], [0.0, 0.0, 0.0])
+
+
+# ============================================================================================
+# the rotation toolkit: keywords, string options, broadcasting, promotion
+
+
+def test_toolkit_argument_names_work_as_keywords():
+    rng = rng_for("kw-toolkit")
+    R1, R2 = rotation_pairs(rng, (3,))
+    w = vectors(rng, (3,))
+    q = quats(rng, (3,))
+    t = np.array([0.0, 0.3, 1.0])
+    assert_same(so3.compose(R1=R1, R2=R2), so3.compose(R1, R2))
+    assert_same(so3.inverse(R=R1), so3.inverse(R1))
+    assert_same(so3.adjoint(R=R1), so3.adjoint(R1))
+    assert_same(so3.act(R=R1, v=w), so3.act(R1, w))
+    assert_same(so3.plus(R=R1, w=w), so3.plus(R1, w))
+    assert_same(so3.minus(R1=R1, R2=R2, check="raise"), so3.minus(R1, R2))
+    assert_same(so3.distance(R1=R1, R2=R2, check="raise"), so3.distance(R1, R2))
+    assert_same(so3.slerp(R1=R1, R2=R2, t=t, check="raise"), so3.slerp(R1, R2, t))
+    assert_same(so3.to_quat(R=R1, order="xyzw", canonical=True, check="raise"), so3.to_quat(R1))
+    assert_same(so3.from_quat(q=q, order="xyzw"), so3.from_quat(q))
+    assert_same(so3.quat_from_rotvec(w=w, order="xyzw"), so3.quat_from_rotvec(w))
+    assert_same(so3.rotvec_from_quat(q=q, order="xyzw"), so3.rotvec_from_quat(q))
+    assert_same(
+        so3.to_euler(R=R1, seq="ZYX", degrees=False, check="raise"), so3.to_euler(R1, "ZYX")
+    )
+    assert_same(so3.from_euler(seq="ZYX", angles=w, degrees=False), so3.from_euler("ZYX", w))
+    assert_same(so3.to_mrp(R=R1, check="raise"), so3.to_mrp(R1))
+    assert_same(so3.from_mrp(p=w), so3.from_mrp(w))
+    assert_same(so3.to_gibbs(R=R1, check="raise"), so3.to_gibbs(R1))
+    assert_same(so3.from_gibbs(g=w), so3.from_gibbs(w))
+    G = rotation_groups(rng, (2,))
+    kw = {"weights": None, "method": "geodesic", "check": "raise"}
+    assert_same(so3.mean(R=G, **kw), so3.mean(G))
+    assert_same(so3.random(shape=(2,), rng=3, dtype=np.float64), so3.random((2,), 3))
+
+
+_STRING_OPTION_CALLS: list[tuple[str, Callable[[Any], Any]]] = [
+    ("order", lambda o: so3.to_quat(np.eye(3), order=o)),
+    ("order", lambda o: so3.from_quat([0.0, 0.0, 0.0, 1.0], order=o)),
+    ("order", lambda o: so3.quat_from_rotvec([0.1, 0.0, 0.0], order=o)),
+    ("order", lambda o: so3.rotvec_from_quat([0.0, 0.0, 0.0, 1.0], order=o)),
+    ("seq", lambda s: so3.to_euler(np.eye(3), s)),
+    ("seq", lambda s: so3.from_euler(s, [0.1, 0.2, 0.3])),
+    ("method", lambda m: so3.mean(np.stack([np.eye(3)] * 2), method=m)),
+    ("check", lambda c: so3.minus(np.eye(3), np.eye(3), check=c)),
+    ("check", lambda c: so3.distance(np.eye(3), np.eye(3), check=c)),
+    ("check", lambda c: so3.slerp(np.eye(3), np.eye(3), 0.5, check=c)),
+    ("check", lambda c: so3.to_quat(np.eye(3), check=c)),
+    ("check", lambda c: so3.to_euler(np.eye(3), "ZYX", check=c)),
+    ("check", lambda c: so3.to_mrp(np.eye(3), check=c)),
+    ("check", lambda c: so3.to_gibbs(np.eye(3), check=c)),
+    ("check", lambda c: so3.mean(np.stack([np.eye(3)] * 2), check=c)),
+    ("check", lambda c: so3.to_scipy(np.eye(3), check=c)),
+]
+_BAD_STRINGS = {
+    "order": ["XYZW", "wxzy", "", "xyz"],
+    "seq": ["ZYZY", "XY", "xxy", "xYz", "abc", "", "ZYx", "XYX "],
+    "method": ["median", "", "GEODESIC"],
+    "check": ["bogus", "", "RAISE"],
+}
+
+
+@pytest.mark.parametrize(
+    ("option", "call"),
+    _STRING_OPTION_CALLS,
+    ids=[f"{o}-{k}" for k, (o, _) in enumerate(_STRING_OPTION_CALLS)],
+)
+def test_bad_string_options_are_rejected_naming_the_option(option, call):
+    for bad in _BAD_STRINGS[option]:
+        with pytest.raises(ValueError) as info:
+            call(bad)
+        assert f"`{option}`" in str(info.value), str(info.value)
+    for not_a_string in (None, 1, b"ZYX"):
+        with pytest.raises(TypeError):
+            call(not_a_string)
+
+
+@pytest.mark.parametrize("flag", ["canonical", "degrees"])
+def test_bool_options_reject_non_bools(flag):
+    call = {
+        "canonical": lambda b: so3.to_quat(np.eye(3), canonical=b),
+        "degrees": lambda b: so3.to_euler(np.eye(3), "ZYX", degrees=b),
+    }[flag]
+    assert_same(call(np.True_), call(True))
+    for bad in (None, "yes"):
+        with pytest.raises(TypeError):
+            call(bad)
+    with pytest.raises(TypeError):
+        so3.from_euler("ZYX", [0.0, 0.0, 0.0], degrees=None)
+
+
+def test_quaternion_orders_are_a_permutation():
+    rng = rng_for("order")
+    R, q, w = rotations(rng, (9,)), quats(rng, (9,)), vectors(rng, (9,))
+    perm = [3, 0, 1, 2]  # xyzw -> wxyz
+    assert_same(so3.to_quat(R, order="wxyz"), np.ascontiguousarray(so3.to_quat(R)[..., perm]))
+    assert_same(so3.from_quat(q[..., perm], order="wxyz"), so3.from_quat(q))
+    assert_same(so3.rotvec_from_quat(q[..., perm], order="wxyz"), so3.rotvec_from_quat(q))
+    qw = so3.quat_from_rotvec(w, order="wxyz")
+    assert_same(qw, np.ascontiguousarray(so3.quat_from_rotvec(w)[..., perm]))
+
+
+def test_zero_quaternion_raises_naming_the_index():
+    q = quats(rng_for("zq"), (4,))
+    q[2] = 0.0
+    for fn in (so3.from_quat, so3.rotvec_from_quat):
+        with pytest.raises(ValueError) as info:
+            fn(q)
+        assert "`q`" in str(info.value)
+        assert_names_index(str(info.value), (2,))
+        with pytest.raises(ValueError):
+            fn([0.0, -0.0, 0.0, 0.0])
+
+
+@pytest.mark.parametrize(
+    ("name", "mk"),
+    [
+        ("compose", rotation_pairs),
+        ("act", rotations_and_refs),
+        ("plus", rotations_and_refs),
+        ("minus", rotation_pairs),
+        ("distance", rotation_pairs),
+    ],
+)
+def test_two_argument_functions_broadcast_and_promote(name, mk):
+    fn = getattr(so3, name)
+    a, b = mk(rng_for("bc2", name), (4,))
+    a, b = a[:, None], b[None, :3]
+    out = fn(a, b)
+    assert np.shape(out)[:2] == (4, 3)
+    for i, j in np.ndindex(4, 3):
+        assert_same(np.asarray(out[i, j]), np.asarray(fn(a[i, 0], b[0, j])), f"{name}[{i},{j}]")
+    with pytest.raises(ValueError, match=r"(?i)broadcast"):
+        fn(a[:, 0], b[0])  # (4,) against (3,)
+    a32, b32 = a.astype(np.float32), b.astype(np.float32)
+    assert np.asarray(fn(a32, b32)).dtype == np.float32
+    assert np.asarray(fn(a32, b)).dtype == np.float64  # float32 only when both are
+    assert np.asarray(fn(a, b32)).dtype == np.float64
+
+
+def test_slerp_broadcasts_t_and_keeps_endpoints():
+    R1, R2 = rotation_pairs(rng_for("sl"), (4,))
+    t = np.array([0.0, 0.25, 1.0, 1.5, -0.5])
+    out = so3.slerp(R1[:, None], R2[:, None], t)
+    assert out.shape == (4, 5, 3, 3)
+    for i, j in np.ndindex(4, 5):
+        assert_same(out[i, j], so3.slerp(R1[i], R2[i], t[j]), f"[{i}, {j}]")
+    assert_same(so3.slerp(R1, R2, 0.0), R1)  # documented: exact endpoints, bitwise
+    assert_same(so3.slerp(R1, R2, 1.0), R2)
+    assert_same(so3.slerp(R1, R2, 1), so3.slerp(R1, R2, 1.0))  # python int t
+    assert so3.slerp(R1.astype(np.float32), R2.astype(np.float32), 0.5).dtype == np.float32
+    with pytest.raises(ValueError, match=r"(?i)broadcast"):
+        so3.slerp(R1, R2, np.zeros(3))
+    with pytest.raises(ValueError) as info:
+        so3.slerp(R1, R2, np.zeros((4, 3)))  # a (..., 3) t is a batch (4, 3): no broadcast
+    assert "broadcast" in str(info.value).lower()
+
+
+def test_checking_toolkit_functions_name_argument_and_index():
+    good = rotations(rng_for("tk-check"), (3,))
+    bad = good.copy()
+    bad[1] = BAD_MATRICES["shear"]
+    single = [so3.to_quat, so3.to_mrp, so3.to_gibbs, lambda R: so3.to_euler(R, "ZYX")]
+    for fn in single:
+        with pytest.raises(ValueError) as info:
+            fn(bad)
+        assert "`R`" in str(info.value)
+        assert_names_index(str(info.value), (1,))
+    for fn in (so3.minus, so3.distance, lambda a, b: so3.slerp(a, b, 0.5)):
+        for args, name in (((bad, good), "`R1`"), ((good, bad), "`R2`")):
+            with pytest.raises(ValueError) as info:
+                fn(*args)
+            assert name in str(info.value), str(info.value)
+            assert_names_index(str(info.value), (1,))
+    with pytest.raises(ValueError) as info:
+        so3.mean(np.stack([good, bad]))  # (2, 3, 3, 3): bad rotation at (1, 1)
+    assert_names_index(str(info.value), (1, 1))
+
+
+# ============================================================================================
+# mean: reduces the axis of length N of (..., N, 3, 3)
+
+
+def _mean_groups(batch, n, dtype=np.float64):
+    """Groups of n rotations within ~0.5 rad of a centre (a unique mean)."""
+    rng = rng_for("mean", batch, n)
+    c = rodrigues(rng.normal(size=(*batch, 1, 3)))
+    return (c @ rodrigues(0.3 * rng.normal(size=(*batch, n, 3)))).astype(dtype)
+
+
+@pytest.mark.parametrize("method", ["geodesic", "chordal"])
+@pytest.mark.parametrize("batch", [(), (4,), (2, 3)], ids=str)
+def test_mean_reduces_the_group_axis(method, batch):
+    R = _mean_groups(batch, 5)
+    m = so3.mean(R, method=method)
+    assert type(m) is np.ndarray and m.shape == (*batch, 3, 3) and m.dtype == np.float64
+    for idx in np.ndindex(*batch):
+        assert_same(m[idx], so3.mean(R[idx], method=method), f"group {idx}")
+    assert np.all(so3.is_rotation(m))
+    m32 = so3.mean(R.astype(np.float32), method=method)
+    assert m32.dtype == np.float32 and m32.shape == m.shape
+    w = np.linspace(0.5, 2.0, 5)
+    assert so3.mean(R.astype(np.float32), weights=w, method=method).dtype == np.float32
+    assert_same(so3.mean(R.tolist(), method=method), m)
+    assert_same(so3.mean(np.asfortranarray(R), method=method), m)
+    assert_same(so3.mean(R.astype(">f8"), method=method), m)
+    one = so3.mean(R[..., :1, :, :], method=method)  # N = 1: that rotation (re-projected)
+    np.testing.assert_allclose(one, R[..., 0, :, :], rtol=0, atol=4 * EPS)
+
+
+@pytest.mark.parametrize("method", ["geodesic", "chordal"])
+def test_mean_weights_broadcast(method):
+    R = _mean_groups((2, 3), 5)
+    rng = rng_for("mean-w")
+    full = rng.uniform(0.5, 2.0, size=(2, 3, 5))
+    ref = so3.mean(R, weights=full, method=method)
+    for idx in np.ndindex(2, 3):
+        assert_same(ref[idx], so3.mean(R[idx], weights=full[idx], method=method), str(idx))
+    for w in (full[0, 0], full[:1, :1], full[:, :1], full[:1]):  # (5,), (1,1,5), (2,1,5), ...
+        expect = so3.mean(R, weights=np.broadcast_to(w, (2, 3, 5)).copy(), method=method)
+        assert_same(so3.mean(R, weights=w, method=method), expect, str(np.shape(w)))
+    assert_same(so3.mean(R, weights=np.ones(5), method=method), so3.mean(R, method=method))
+    assert_same(so3.mean(R, weights=2.0, method=method), so3.mean(R, method=method))
+    assert_same(
+        so3.mean(R, weights=[1, 2, 3, 4, 5], method=method),
+        so3.mean(R, weights=[1.0, 2.0, 3.0, 4.0, 5.0], method=method),
+    )
+    with pytest.raises(ValueError, match=r"(?i)broadcast"):
+        so3.mean(R, weights=np.ones(4), method=method)
+    with pytest.raises(ValueError, match=r"(?i)broadcast"):
+        so3.mean(R, weights=np.ones((2, 5)), method=method)  # (2, 5) vs batch (2, 3)
+    with pytest.raises(TypeError):
+        so3.mean(R, weights=np.ones(5) + 0j, method=method)
+
+
+@pytest.mark.parametrize("method", ["geodesic", "chordal"])
+def test_mean_bad_weights_name_the_index(method):
+    R = _mean_groups((), 5)
+    for bad in (np.nan, np.inf, -1.0):
+        w = np.ones(5)
+        w[2] = bad
+        with pytest.raises(ValueError) as info:
+            so3.mean(R, weights=w, method=method)
+        assert "`weights`" in str(info.value)
+        assert_names_index(str(info.value), (2,))
+    with pytest.raises(ValueError, match="all weights are zero"):
+        so3.mean(R, weights=np.zeros(5), method=method)
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32], ids=["f64", "f32"])
+@pytest.mark.parametrize("method", ["geodesic", "chordal"])
+def test_mean_nan_stays_in_its_lane(method, dtype):
+    R = _mean_groups((2, 4), 5, dtype)
+    ref = so3.mean(R, method=method)
+    for bad in (np.nan, np.inf, -np.inf):
+        Rn = R.copy()
+        Rn[1, 2, 3, 0, 1] = bad
+        got = so3.mean(Rn, method=method)
+        assert np.all(np.isnan(got[1, 2])), (bad, got[1, 2])
+        keep = np.ones((2, 4), bool)
+        keep[1, 2] = False
+        assert_same(got[keep], ref[keep], f"{method} {bad}: other lanes changed")
+        w = np.ones(5)
+        w[3] = 0.0  # a zero weight drops the sample; must not raise
+        assert np.all(np.isfinite(so3.mean(Rn, weights=w, method=method)[~keep]))
+
+
+def test_mean_empty_group_and_empty_batch():
+    for shape in [(0, 3, 3), (2, 0, 3, 3), (3, 4, 0, 3, 3)]:
+        with pytest.raises(ValueError) as info:
+            so3.mean(np.zeros(shape))
+        assert "`R`" in str(info.value) and str(shape) in str(info.value)
+    for shape in [(0, 4, 3, 3), (2, 0, 1, 3, 3)]:
+        for dt in (np.float64, np.float32):
+            out = so3.mean(np.zeros(shape, dt))
+            assert out.shape == (*shape[:-3], 3, 3) and out.dtype == dt
+    for shape in [(3, 3), (3,), (5, 3), (5, 3, 4)]:
+        with pytest.raises(ValueError) as info:
+            so3.mean(np.ones(shape))
+        assert "`R`" in str(info.value)
+
+
+# ============================================================================================
+# random: shape, rng, dtype
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32, "float32", "f8"], ids=str)
+@pytest.mark.parametrize("shape", [(), 3, (2, 3), (0,), (2, 0)], ids=str)
+def test_random_shape_and_dtype(shape, dtype):
+    R = so3.random(shape, rng=1, dtype=dtype)
+    batch = (shape,) if isinstance(shape, int) else shape
+    assert type(R) is np.ndarray and R.shape == (*batch, 3, 3)
+    assert R.dtype == np.dtype(dtype) and R.flags.c_contiguous and R.flags.writeable
+    assert np.all(so3.is_rotation(R))
+
+
+def test_random_is_reproducible():
+    a = so3.random((2, 3), rng=7)
+    assert_same(so3.random((2, 3), rng=7), a)
+    assert_same(so3.random((2, 3), rng=np.random.default_rng(7)), a)  # a seed is a Generator
+    assert not np.array_equal(so3.random((2, 3), rng=8), a)
+    gen = np.random.default_rng(7)
+    first, second = so3.random(4, rng=gen), so3.random(4, rng=gen)  # the Generator advances
+    assert not np.array_equal(first, second)
+    assert_same(so3.random(np.int64(3), rng=0), so3.random(3, rng=0))
+    assert_same(so3.random([2, 3], rng=0), so3.random((2, 3), rng=0))
+    assert_same(so3.random(rng=0), so3.random((), rng=0))
+    assert not np.array_equal(so3.random(4), so3.random(4))  # rng=None: fresh entropy
+    r32 = so3.random(5, rng=7, dtype=np.float32)
+    np.testing.assert_allclose(r32, so3.random(5, rng=7), rtol=0, atol=4 * EPS32)
+
+
+@pytest.mark.parametrize("dtype", [np.int64, np.float16, np.complex128, object, bool, "U3"])
+def test_random_rejects_non_float_dtypes(dtype):
+    with pytest.raises(TypeError) as info:
+        so3.random(3, rng=0, dtype=dtype)
+    assert "`dtype`" in str(info.value)
+
+
+def test_random_bad_shape_or_rng_raise():
+    for bad in (2.5, "a", [2.0], None):
+        with pytest.raises(TypeError):
+            so3.random(bad, rng=0)
+    for bad in (-1, (2, -1)):
+        with pytest.raises(ValueError):
+            so3.random(bad, rng=0)
+    with pytest.raises(TypeError):
+        so3.random(3, rng="seed")
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="BUG: random's shape errors are numpy's/Python's ('float' object is not iterable, "
+    "negative dimensions are not allowed) and do not name `shape`, unlike `dtype`'s",
+)
+@pytest.mark.parametrize("bad", [2.5, -1], ids=str)
+def test_random_bad_shape_error_names_the_argument(bad):
+    with pytest.raises((TypeError, ValueError)) as info:
+        so3.random(bad, rng=0)
+    assert "`shape`" in str(info.value), str(info.value)
+
+
+# ============================================================================================
+# scipy conversions: to_scipy / from_scipy
+
+scipy_transform = pytest.importorskip("scipy.spatial.transform")
+
+
+@pytest.mark.parametrize("batch", [(), (1,), (5,), (2, 3), (0,)], ids=str)
+def test_scipy_round_trip_and_shapes(batch):
+    Rotation = scipy_transform.Rotation
+    R = rotations(rng_for("scipy", batch), batch)
+    rot = so3.to_scipy(R)
+    assert isinstance(rot, Rotation)
+    assert rot.single == (batch == ())
+    if batch:
+        assert len(rot) == batch[0]
+    back = so3.from_scipy(rot)
+    assert type(back) is np.ndarray and back.shape == (*batch, 3, 3)
+    assert back.dtype == np.float64
+    np.testing.assert_allclose(back, R, rtol=0, atol=8 * EPS)
+    np.testing.assert_allclose(rot.as_matrix().reshape(R.shape), R, rtol=0, atol=8 * EPS)
+    q = np.asarray(rot.as_quat()).reshape(*batch, 4)
+    # scalar last, canonical (scipy re-normalises: equal to an ulp, not bitwise)
+    np.testing.assert_allclose(q, so3.to_quat(R), rtol=0, atol=2 * EPS)
+    for layout, variant in layout_variants(R) if batch else []:
+        got = np.asarray(so3.to_scipy(variant).as_quat()).reshape(*batch, 4)
+        ref = np.asarray(so3.to_scipy(native_c(variant)).as_quat()).reshape(*batch, 4)
+        assert_same(got, ref, f"to_scipy {layout}")
+    rq = Rotation.from_quat(q.reshape(-1, 4)) if batch else Rotation.from_quat(q)
+    assert_same(so3.from_scipy(rq).reshape(back.shape), so3.from_quat(q))
+
+
+def test_scipy_float32_and_lists():
+    R = rotations(rng_for("scipy32"), (4,))
+    rot = so3.to_scipy(R.astype(np.float32))
+    assert so3.from_scipy(rot).dtype == np.float64  # documented: float64
+    np.testing.assert_allclose(so3.from_scipy(rot), R, rtol=0, atol=8 * EPS32)
+    assert_same(
+        np.asarray(so3.to_scipy(R.tolist()).as_quat()),
+        np.asarray(rot.as_quat()) * 0 + np.asarray(so3.to_scipy(R).as_quat()),
+    )
+    r = scipy_transform.Rotation.from_rotvec(vectors(rng_for("sv"), (6,))[1:6])
+    np.testing.assert_allclose(so3.from_scipy(r), r.as_matrix(), rtol=0, atol=8 * EPS)
+
+
+def test_scipy_bad_input():
+    with pytest.raises(TypeError) as info:
+        so3.from_scipy(np.eye(3))
+    assert "`rot`" in str(info.value)
+    with pytest.raises(TypeError):
+        so3.from_scipy(None)
+    bad = rotations(rng_for("scipybad"), (3,))
+    bad[1] = BAD_MATRICES["reflection"]
+    with pytest.raises(ValueError) as info:
+        so3.to_scipy(bad)
+    assert "`R`" in str(info.value)
+    assert_names_index(str(info.value), (1,))
+    assert len(so3.to_scipy(bad, check="project")) == 3
+    with pytest.raises(ValueError) as info:
+        so3.to_scipy(np.eye(4))
+    assert "`R`" in str(info.value)
+    with pytest.raises(TypeError):
+        so3.to_scipy(np.eye(3) + 0j)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="BUG: to_scipy on a NaN/Inf rotation passes the NaN quaternion to scipy, which "
+    "raises 'Found zero norm quaternions in `quat`.' (names neither `R` nor the index, and "
+    "the input has no zero quaternion)",
+)
+@pytest.mark.parametrize("bad", [np.nan, np.inf], ids=str)
+def test_scipy_nonfinite_rotation_is_nan_or_a_clear_error(bad):
+    R = rotations(rng_for("scipynan"), (3,))
+    R[1, 0, 0] = bad
+    try:
+        rot = so3.to_scipy(R)
+    except ValueError as e:
+        msg = str(e)
+        assert "`R`" in msg, msg
+        assert_names_index(msg, (1,))
+        return
+    q = np.asarray(rot.as_quat())
+    assert np.all(np.isnan(q[1])) and np.all(np.isfinite(q[[0, 2]]))
