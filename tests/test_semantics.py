@@ -2255,11 +2255,6 @@ def test_random_bad_shape_or_rng_raise():
         so3.random(3, rng="seed")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: random's shape errors are numpy's/Python's ('float' object is not iterable, "
-    "negative dimensions are not allowed) and do not name `shape`, unlike `dtype`'s",
-)
 @pytest.mark.parametrize("bad", [2.5, -1], ids=str)
 def test_random_bad_shape_error_names_the_argument(bad):
     with pytest.raises((TypeError, ValueError)) as info:
@@ -2331,12 +2326,6 @@ def test_scipy_bad_input():
         so3.to_scipy(np.eye(3) + 0j)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: to_scipy on a NaN/Inf rotation passes the NaN quaternion to scipy, which "
-    "raises 'Found zero norm quaternions in `quat`.' (names neither `R` nor the index, and "
-    "the input has no zero quaternion)",
-)
 @pytest.mark.parametrize("bad", [np.nan, np.inf], ids=str)
 def test_scipy_nonfinite_rotation_is_nan_or_a_clear_error(bad):
     R = rotations(rng_for("scipynan"), (3,))

@@ -7,6 +7,7 @@ random draw (numpy's Generator) and scipy object conversion live here.
 from __future__ import annotations
 
 import inspect
+import operator
 from typing import Any
 
 import numpy as np
@@ -56,7 +57,7 @@ def random(
     dt = np.dtype(dtype)
     if dt not in (np.dtype(np.float32), np.dtype(np.float64)):
         raise TypeError(f"`dtype` must be float32 or float64, got {dt}")
-    shp = (shape,) if isinstance(shape, (int, np.integer)) else tuple(shape)
+    shp = _shape(shape)
     gen = np.random.default_rng(rng)
     g = gen.standard_normal((*shp, 4)).astype(dt)
     # A draw of exactly (0, 0, 0, 0) has probability 0; redraw it anyway rather than raise.
@@ -132,7 +133,23 @@ def to_scipy(R: npt.ArrayLike, check: str = "raise") -> Any:
     except ImportError as e:  # pragma: no cover - depends on the environment
         raise ImportError("to_scipy needs scipy (pip install scipy)") from e
     q = np.asarray(_so3.to_quat(R, order="xyzw", check=check), dtype=np.float64)
+    bad = ~np.all(np.isfinite(q), axis=-1)
+    if np.any(bad):
+        where = "" if q.ndim == 1 else f" at index {tuple(int(i) for i in np.argwhere(bad)[0])}"
+        raise ValueError(f"`R`{where}: not finite (a scipy Rotation cannot hold NaN or Inf)")
     return Rotation.from_quat(q)
+
+
+def _shape(shape: Any) -> tuple[int, ...]:
+    """A batch shape from an int or a sequence of ints, with errors that name `shape`."""
+    dims = (shape,) if isinstance(shape, (int, np.integer)) else shape
+    try:
+        out = tuple(operator.index(d) for d in dims)
+    except TypeError:
+        raise TypeError(f"`shape` must be an int or a tuple of ints, got {shape!r}") from None
+    if any(d < 0 for d in out):
+        raise ValueError(f"`shape` must not have negative dimensions, got {shape!r}")
+    return out
 
 
 # numpydoc sections at column 0 (Python < 3.13 keeps the indentation of docstrings).
