@@ -397,3 +397,86 @@ pub fn never(_: String, e: Infallible) -> PyErr {
 pub fn invalid<T: Real>(at: String, reason: Invalid<T>) -> PyErr {
     PyValueError::new_err(format!("{at}: {reason}"))
 }
+
+/// numpy's broadcast of several batch shapes, with numpy's wording on failure, naming the
+/// arguments: "operands could not be broadcast together with shapes (2, 3) (4,) (`a`, `b`)".
+pub fn broadcast_shapes(
+    batches: &[&[usize]],
+    fulls: &[&[usize]],
+    names: &[&str],
+) -> PyResult<Vec<usize>> {
+    let n = batches.iter().map(|b| b.len()).max().unwrap_or(0);
+    let mut s = vec![1usize; n];
+    for b in batches {
+        for (k, &d) in b.iter().enumerate() {
+            let slot = &mut s[n - b.len() + k];
+            if *slot == 1 {
+                *slot = d;
+            } else if d != 1 && d != *slot {
+                let shapes: Vec<String> = fulls.iter().map(|f| shape_str(f)).collect();
+                let names: Vec<String> = names.iter().map(|m| format!("`{m}`")).collect();
+                return Err(PyValueError::new_err(format!(
+                    "operands could not be broadcast together with shapes {} ({})",
+                    shapes.join(" "),
+                    names.join(", ")
+                )));
+            }
+        }
+    }
+    Ok(s)
+}
+
+/// `view` broadcast to `batch + tail`, C-contiguous (borrowed when it already is).
+pub fn expand<'a, T: Clone>(
+    view: &'a ArrayViewD<'_, T>,
+    batch: &[usize],
+    tail: &[usize],
+    name: &str,
+) -> PyResult<CowArray<'a, T, IxDyn>> {
+    let shape = joined(batch, tail);
+    let b = view
+        .broadcast(IxDyn(&shape))
+        .ok_or_else(|| PyValueError::new_err(format!("`{name}` does not broadcast")))?;
+    Ok(c_order(b))
+}
+
+/// Runs the two-argument element function `f` over equal-length `a`, `b` into `out` (no packing
+/// copy); threading as in [`drive_slices`]. Returns the lowest-index failure.
+pub fn drive_pairs<A, B, C, E, F>(
+    py: Python<'_>,
+    a: &[A],
+    b: &[B],
+    out: &mut [C],
+    f: F,
+) -> Result<(), (usize, E)>
+where
+    A: Sync,
+    B: Sync,
+    C: Send,
+    E: Send,
+    F: Fn(&A, &B) -> Result<C, E> + Sync,
+{
+    let run = |start: usize, o: &mut [C]| -> Result<(), (usize, E)> {
+        let (a, b) = (&a[start..start + o.len()], &b[start..start + o.len()]);
+        for (k, ((oo, x), y)) in o.iter_mut().zip(a).zip(b).enumerate() {
+            *oo = f(x, y).map_err(|e| (start + k, e))?;
+        }
+        Ok(())
+    };
+    let n = out.len().min(a.len()).min(b.len());
+    let out = &mut out[..n];
+    if n < DETACH_MIN {
+        run(0, out)
+    } else if n < PARALLEL_MIN {
+        py.detach(|| run(0, out))
+    } else {
+        py.detach(|| {
+            out.par_chunks_mut(CHUNK)
+                .enumerate()
+                .map(|(c, o)| run(c * CHUNK, o))
+                .filter_map(Result::err)
+                .min_by_key(|(k, _)| *k)
+                .map_or(Ok(()), Err)
+        })
+    }
+}

@@ -12,7 +12,7 @@ use pyo3::prelude::*;
 use crate::arrays::{
     self, Float, Floats, as_mats, as_mats_mut, batch_shape, chunks, chunks_mut, drive, flat,
     floats, fresh_slice, invalid, joined, map_unary, map_unary_slices, mat, never, new_array,
-    scalar_if_0d, shape_str, where_str,
+    scalar_if_0d, where_str,
 };
 
 /// Skew-symmetric matrix of `w`: ``hat(w) @ b == cross(w, b)`` (MLS eq. 2.4).
@@ -338,36 +338,6 @@ fn axis_angle<'py>(
     dispatch!(R, "R", |a| go(py, &a, mode))
 }
 
-/// Broadcast shape of two batch shapes, numpy's rules and wording.
-fn broadcast(a: &[usize], b: &[usize], full_a: &[usize], full_b: &[usize]) -> PyResult<Vec<usize>> {
-    let n = a.len().max(b.len());
-    let mut s = vec![0usize; n];
-    for k in 0..n {
-        let da = if k + a.len() >= n {
-            a[k + a.len() - n]
-        } else {
-            1
-        };
-        let db = if k + b.len() >= n {
-            b[k + b.len() - n]
-        } else {
-            1
-        };
-        s[k] = if da == db || db == 1 {
-            da
-        } else if da == 1 {
-            db
-        } else {
-            return Err(PyValueError::new_err(format!(
-                "operands could not be broadcast together with shapes {} {} (`axis`, `angle`)",
-                shape_str(full_a),
-                shape_str(full_b)
-            )));
-        };
-    }
-    Ok(s)
-}
-
 /// Rotation by `angle` about `axis`: ``exp(hat(axis / |axis|) * angle)``.
 ///
 /// Rodrigues from the half angle, q = (cos(angle/2), sin(angle/2) axis/|axis|); any finite
@@ -412,7 +382,11 @@ fn from_axis_angle<'py>(
     ) -> PyResult<Bound<'py, PyAny>> {
         let (u, t) = (u.readonly(), t.readonly());
         let ub = batch_shape(u.shape(), &[3], "axis")?;
-        let shape = broadcast(ub, t.shape(), u.shape(), t.shape())?;
+        let shape = crate::arrays::broadcast_shapes(
+            &[ub, t.shape()],
+            &[u.shape(), t.shape()],
+            &["axis", "angle"],
+        )?;
         let ut = u.as_array();
         let uv = ut
             .broadcast(IxDyn(&joined(&shape, &[3])))

@@ -6,7 +6,7 @@ use core::convert::Infallible;
 
 use expcoords::Real;
 use expcoords::so3::{self, Invalid};
-use numpy::ndarray::{ArrayViewD, CowArray, IxDyn};
+use numpy::ndarray::{ArrayViewD, IxDyn};
 use numpy::{
     PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods,
 };
@@ -16,8 +16,8 @@ use pyo3::types::{PyBool, PyInt};
 use rayon::prelude::*;
 
 use crate::arrays::{
-    Float, Floats, batch_shape, c_order, chunks, chunks_mut, drive, fresh_slice, invalid, joined,
-    mat, new_array, scalar_if_0d, shape_str, where_str,
+    Float, Floats, batch_shape, broadcast_shapes, c_order, chunks, chunks_mut, drive, expand,
+    fresh_slice, invalid, joined, mat, new_array, scalar_if_0d, shape_str, where_str,
 };
 
 /// Unwrapping runs with the GIL released from this many vectors, on rayon's pool from
@@ -54,56 +54,6 @@ fn rotation<T: Real>(m: &[T; 9], mode: Mode) -> Result<so3::Mat3<T>, Invalid<T>>
     }
 }
 
-/// Broadcast shape of two batch shapes (numpy's rules and wording, naming both arguments).
-fn broadcast(
-    a: &[usize],
-    b: &[usize],
-    full: (&[usize], &[usize]),
-    names: (&str, &str),
-) -> PyResult<Vec<usize>> {
-    let n = a.len().max(b.len());
-    let dim = |s: &[usize], k: usize| {
-        if k + s.len() >= n {
-            s[k + s.len() - n]
-        } else {
-            1
-        }
-    };
-    (0..n)
-        .map(|k| {
-            let (da, db) = (dim(a, k), dim(b, k));
-            if da == db || db == 1 {
-                Ok(da)
-            } else if da == 1 {
-                Ok(db)
-            } else {
-                Err(PyValueError::new_err(format!(
-                    "operands could not be broadcast together with shapes {} {} (`{}`, `{}`)",
-                    shape_str(full.0),
-                    shape_str(full.1),
-                    names.0,
-                    names.1
-                )))
-            }
-        })
-        .collect()
-}
-
-/// `view` broadcast to `batch + tail`, C-contiguous (borrowed when it already is).
-fn expand<'a, T: Clone>(
-    view: &'a ArrayViewD<'_, T>,
-    batch: &[usize],
-    tail: &[usize],
-    name: &str,
-) -> PyResult<CowArray<'a, T, IxDyn>> {
-    let shape = joined(batch, tail);
-    let b = view
-        .broadcast(IxDyn(&shape))
-        .ok_or_else(|| PyValueError::new_err(format!("`{name}` does not broadcast")))?;
-    // `broadcast` of a view returns a view borrowing the same data.
-    Ok(c_order(b))
-}
-
 /// Element pairs of two broadcast operands (`a` with trailing `ta`, `b` with trailing `tb`),
 /// packed for [`drive`], and their batch shape.
 #[allow(clippy::type_complexity)]
@@ -120,7 +70,7 @@ where
 {
     let ab = batch_shape(a.shape(), ta, names.0)?;
     let bb = batch_shape(b.shape(), tb, names.1)?;
-    let shape = broadcast(ab, bb, (a.shape(), b.shape()), names)?;
+    let shape = broadcast_shapes(&[ab, bb], &[a.shape(), b.shape()], &[names.0, names.1])?;
     let ac = expand(&a, &shape, ta, names.0)?;
     let bc = expand(&b, &shape, tb, names.1)?;
     let xs = chunks::<A, I>(ac.as_slice().unwrap_or(&[]));

@@ -10,8 +10,8 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::arrays::{
-    Float, Floats, batch_shape, c_order, chunks, chunks_mut, drive, flat, floats, fresh_slice,
-    joined, map_unary, never, new_array, shape_str,
+    Float, Floats, batch_shape, c_order, chunks, chunks_mut, flat, floats, fresh_slice, joined,
+    map_unary, never, new_array,
 };
 
 /// An element function from a vector to a matrix, as a (..., 3) -> (..., 3, 3) array function.
@@ -33,34 +33,6 @@ fn unary_matrix<'py, T: Float>(
     .map(Bound::into_any)
 }
 
-/// Broadcast shape of the batch shapes of `w` and `v` (numpy's rules and wording).
-fn broadcast(a: &[usize], b: &[usize], full_a: &[usize], full_b: &[usize]) -> PyResult<Vec<usize>> {
-    let n = a.len().max(b.len());
-    let dim = |s: &[usize], k: usize| {
-        if k + s.len() >= n {
-            s[k + s.len() - n]
-        } else {
-            1
-        }
-    };
-    (0..n)
-        .map(|k| {
-            let (da, db) = (dim(a, k), dim(b, k));
-            if da == db || db == 1 {
-                Ok(da)
-            } else if da == 1 {
-                Ok(db)
-            } else {
-                Err(PyValueError::new_err(format!(
-                    "operands could not be broadcast together with shapes {} {} (`w`, `v`)",
-                    shape_str(full_a),
-                    shape_str(full_b)
-                )))
-            }
-        })
-        .collect()
-}
-
 /// `f(w, v)` elementwise over the broadcast batch of `w` (..., 3) and `v` (..., 3) -> (..., 3).
 fn binary_vector<'py, T: Float>(
     py: Python<'py>,
@@ -71,7 +43,7 @@ fn binary_vector<'py, T: Float>(
     let (wr, vr) = (w.readonly(), v.readonly());
     let wb = batch_shape(wr.shape(), &[3], "w")?;
     let vb = batch_shape(vr.shape(), &[3], "v")?;
-    let shape = broadcast(wb, vb, wr.shape(), vr.shape())?;
+    let shape = crate::arrays::broadcast_shapes(&[wb, vb], &[wr.shape(), vr.shape()], &["w", "v"])?;
     let full = joined(&shape, &[3]);
     let (wa, va) = (wr.as_array(), vr.as_array());
     let wv = wa
@@ -83,21 +55,11 @@ fn binary_vector<'py, T: Float>(
     let (wc, vc) = (c_order(wv), c_order(vv));
     let ws = chunks::<T, 3>(wc.as_slice().unwrap_or(&[]));
     let vs = chunks::<T, 3>(vc.as_slice().unwrap_or(&[]));
-    let packed: Vec<[T; 6]> = ws
-        .iter()
-        .zip(vs)
-        .map(|(a, b)| [a[0], a[1], a[2], b[0], b[1], b[2]])
-        .collect();
     let res = new_array::<T>(py, &full);
-    drive(
-        py,
-        &packed,
-        chunks_mut::<T, 3>(fresh_slice(&res)),
-        |p: &[T; 6]| {
-            Ok::<_, core::convert::Infallible>(f(&[p[0], p[1], p[2]], &[p[3], p[4], p[5]]))
-        },
-    )
-    .map_err(|(_, e): (usize, core::convert::Infallible)| -> PyErr { match e {} })?;
+    crate::arrays::drive_pairs(py, ws, vs, chunks_mut::<T, 3>(fresh_slice(&res)), |a, b| {
+        Ok::<_, core::convert::Infallible>(f(a, b))
+    })
+    .map_err(|(_, e)| -> PyErr { match e {} })?;
     Ok(res.into_any())
 }
 

@@ -89,29 +89,6 @@ fn euler_seq(seq: &str) -> PyResult<EulerSeq> {
     })
 }
 
-/// numpy's broadcast of several batch shapes, with numpy's wording on failure.
-fn broadcast_all(batches: &[&[usize]], fulls: &[&[usize]], names: &[&str]) -> PyResult<Vec<usize>> {
-    let n = batches.iter().map(|b| b.len()).max().unwrap_or(0);
-    let mut s = vec![1usize; n];
-    for b in batches {
-        for (k, &d) in b.iter().enumerate() {
-            let slot = &mut s[n - b.len() + k];
-            if *slot == 1 {
-                *slot = d;
-            } else if d != 1 && d != *slot {
-                let shapes: Vec<String> = fulls.iter().map(|f| shape_str(f)).collect();
-                let names: Vec<String> = names.iter().map(|m| format!("`{m}`")).collect();
-                return Err(PyValueError::new_err(format!(
-                    "operands could not be broadcast together with shapes {} ({})",
-                    shapes.join(" "),
-                    names.join(", ")
-                )));
-            }
-        }
-    }
-    Ok(s)
-}
-
 /// `v` broadcast to `shape`, C-ordered (borrowed when it already is).
 fn spread<'a, T: Clone>(
     v: &'a ArrayViewD<'_, T>,
@@ -178,7 +155,7 @@ where
     let (ra, rb) = (a.readonly(), b.readonly());
     let ba = batch_shape(ra.shape(), at, an)?;
     let bb = batch_shape(rb.shape(), bt, bn)?;
-    let shape = broadcast_all(&[ba, bb], &[ra.shape(), rb.shape()], &[an, bn])?;
+    let shape = crate::arrays::broadcast_shapes(&[ba, bb], &[ra.shape(), rb.shape()], &[an, bn])?;
     let (va, vb) = (ra.as_array(), rb.as_array());
     let ca = spread(&va, &joined(&shape, at))?;
     let cb = spread(&vb, &joined(&shape, bt))?;
@@ -801,7 +778,7 @@ fn slerp<'py>(
         let (ra, rb, rt) = (a.readonly(), b.readonly(), t.readonly());
         let ba = batch_shape(ra.shape(), &[3, 3], "R1")?;
         let bb = batch_shape(rb.shape(), &[3, 3], "R2")?;
-        let shape = broadcast_all(
+        let shape = crate::arrays::broadcast_shapes(
             &[ba, bb, rt.shape()],
             &[ra.shape(), rb.shape(), rt.shape()],
             &["R1", "R2", "t"],
@@ -935,7 +912,12 @@ fn mean<'py>(
                 };
                 let rw = wa.readonly();
                 let vw = rw.as_array();
-                if broadcast_all(&[rw.shape(), &nb], &[rw.shape(), &nb], &["weights", "R"])? != nb {
+                if crate::arrays::broadcast_shapes(
+                    &[rw.shape(), &nb],
+                    &[rw.shape(), &nb],
+                    &["weights", "R"],
+                )? != nb
+                {
                     return Err(PyValueError::new_err(format!(
                         "`weights` with shape {} does not broadcast to the batch shape {} of `R`",
                         shape_str(rw.shape()),
