@@ -5,7 +5,7 @@ export PATH := $(abspath $(VENV))/bin:$(PATH)
 # Dev-mode numerics are the release numerics: build the extension optimised.
 MATURIN_FLAGS ?= --release
 
-.PHONY: demo test build venv rust-test py-test lint bench clean
+.PHONY: demo test build venv rust-test py-test lint bench bench-rust clean
 
 $(VENV)/.stamp: requirements-dev.txt
 	python3 -m venv $(VENV)
@@ -37,6 +37,10 @@ test: rust-test py-test
 
 bench: build
 	$(PY) benchmarks/bench.py
+
+# Rust-only single-thread numbers (criterion; its own workspace, never built by `make test`).
+bench-rust:
+	cd benchmarks/rust && cargo bench --bench so3 -- --warm-up-time 1 --measurement-time 3
 
 clean:
 	rm -rf $(VENV) target

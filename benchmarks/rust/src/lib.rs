@@ -1,0 +1,1 @@
+//! Benchmarks only; see benches/so3.rs.
