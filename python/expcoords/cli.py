@@ -10,10 +10,14 @@ from __future__ import annotations
 
 import argparse
 import io
+import itertools
+import json
+import math
+import re
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TextIO
+from typing import Any, TextIO
 
 __all__ = ["COMMANDS", "Command", "build_parser", "main"]
 
@@ -49,6 +53,271 @@ def _run_tour(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
+# -------------------------------------------------------------------------------- exp and log
+
+#: Also treat ``-1e-3``, ``-.5``, ``-inf`` and ``-nan`` as numbers, not as options.
+_NEGATIVE = re.compile(r"^-(?:\d|\.\d|inf|nan)", re.IGNORECASE)
+
+
+def _numbers_parser(parser: argparse.ArgumentParser) -> None:
+    parser._negative_number_matcher = _NEGATIVE
+
+
+def _json_float(x: float) -> float | None:
+    return x if math.isfinite(x) else None
+
+
+def _fmt(x: float) -> str:
+    return repr(float(x) + 0.0)  # shortest round-trip text; -0.0 prints as 0.0
+
+
+def _matrix_lines(r: Any, indent: str = "  ") -> list[str]:
+    cells = [[_fmt(c) for c in row] for row in r]
+    width = max(len(c) for row in cells for c in row)
+    return [indent + "[ " + "  ".join(c.rjust(width) for c in row) + " ]" for row in cells]
+
+
+def _vec(v: Any) -> str:
+    return "(" + ", ".join(_fmt(c) for c in v) + ")"
+
+
+def _rotation_report(w: Any, r: Any, out: TextIO, as_json: bool, first: str) -> None:
+    import numpy as np
+
+    from expcoords import so3
+
+    axis, angle = so3.axis_angle(r, check="none") if np.isfinite(r).all() else (w * np.nan, np.nan)
+    defect, det = so3.diagnostics(r)
+    if as_json:
+        doc = {
+            "w": [_json_float(float(c)) for c in w],
+            "R": [[_json_float(float(c)) for c in row] for row in r],
+            "angle": _json_float(float(angle)),
+            "axis": [_json_float(float(c)) for c in axis],
+            "defect": _json_float(float(defect)),
+            "det": _json_float(float(det)),
+        }
+        order = ("w", "R") if first == "w" else ("R", "w")
+        doc = {k: doc[k] for k in (*order, "angle", "axis", "defect", "det")}
+        out.write(json.dumps(doc, allow_nan=False) + "\n")
+        return
+    theta = float(angle)
+    deg = math.degrees(theta)
+    text = [
+        f"w = {_vec(w)}",
+        f"angle θ = |w| = {_fmt(theta)} rad ({deg:.6g}°), axis ω = {_vec(axis)}",
+        "R = exp(hat(w)) =",
+        *_matrix_lines(r),
+        f"orthogonality defect max|RᵀR − I| = {float(defect):.2e}, det R = {_fmt(float(det))}",
+    ]
+    if first == "R":
+        text = ["R =", *_matrix_lines(r), f"w = log(R) = {_vec(w)}", *text[1:2], text[-1]]
+    out.write("\n".join(text) + "\n")
+
+
+def _configure_exp(parser: argparse.ArgumentParser) -> None:
+    _numbers_parser(parser)
+    for name in ("WX", "WY", "WZ"):
+        parser.add_argument(name.lower(), type=float, metavar=name, help=f"{name[1]} of w, rad")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def _run_exp(args: argparse.Namespace, out: TextIO) -> int:
+    import numpy as np
+
+    from expcoords import so3
+
+    w = np.array([args.wx, args.wy, args.wz], dtype=np.float64)
+    _rotation_report(w, np.asarray(so3.exp(w)), out, args.json, "w")
+    return 0
+
+
+def _read_numbers(text: str) -> list[float]:
+    """Numbers in ``text``, separated by whitespace, commas, semicolons or brackets (JSON too)."""
+    fields = re.sub(r"[\[\](),;]", " ", text).split()
+    try:
+        return [float(f) for f in fields]
+    except ValueError as exc:
+        raise _cli_error(f"not a number in the input: {exc}") from None
+
+
+class _CliError(Exception):
+    pass
+
+
+def _cli_error(message: str) -> _CliError:
+    return _CliError(message)
+
+
+def _configure_log(parser: argparse.ArgumentParser) -> None:
+    _numbers_parser(parser)
+    parser.add_argument(
+        "r",
+        nargs="*",
+        type=float,
+        metavar="RIJ",
+        help="the 9 entries R11 R12 R13 R21 ... R33, row by row (none: read them from stdin, "
+        "separated by whitespace, commas or brackets, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]])",
+    )
+    parser.add_argument(
+        "--check",
+        choices=("raise", "project", "none"),
+        default="raise",
+        help="a matrix that is no rotation: fail (raise, default), take the log of its nearest "
+        "rotation (project), or trust it (none)",
+    )
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def _run_log(args: argparse.Namespace, out: TextIO) -> int:
+    import numpy as np
+
+    from expcoords import so3
+
+    values = args.r if args.r else _read_numbers(sys.stdin.read())
+    if len(values) != 9:
+        raise _cli_error(f"expected the 9 entries of a 3×3 matrix, got {len(values)} numbers")
+    r = np.array(values, dtype=np.float64).reshape(3, 3)
+    if args.check == "raise" and np.isfinite(r).all() and not so3.is_rotation(r):
+        defect, det = so3.diagnostics(r)
+        raise _cli_error(
+            f"not a rotation matrix: orthogonality defect max|RᵀR − I| = {float(defect):.3g}, "
+            f"det R = {float(det):.6g}; use --check project for the log of its nearest rotation"
+        )
+    w = np.asarray(so3.log(r, check=args.check))
+    if args.check == "project":
+        r = np.asarray(so3.nearest_rotation(r))
+    _rotation_report(w, r, out, args.json, "R")
+    return 0
+
+
+# ------------------------------------------------------------------------------------ check
+
+
+def _configure_check(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("file", metavar="FILE", help="rows of 9 numbers (.npy, .csv, text, -)")
+    parser.add_argument(
+        "--tol",
+        type=float,
+        default=None,
+        help="tolerance of the orthogonality defect (default: so3.is_rotation's, 1e-5 for "
+        "float64, 1e-4 for float32)",
+    )
+    parser.add_argument(
+        "--failures", action="store_true", help="list only the rows that are not rotations"
+    )
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
+
+
+def _run_check(args: argparse.Namespace, out: TextIO) -> int:
+    import numpy as np
+
+    from expcoords import _cli_io as cio
+    from expcoords import so3
+
+    rep = cio.Rep("matrix", 9)
+    progress = cio.Progress("check", enabled=not args.quiet)
+    records: list[dict[str, Any]] = []
+    n = bad = 0
+    if not args.json:
+        out.write(f"{'where':<24}{'defect':>12}{'det':>22}  is_rotation\n")
+    try:
+        for block in cio.read_blocks(args.file, rep):
+            r = block.rows.reshape(-1, 3, 3)
+            defect, det = (np.atleast_1d(np.asarray(x)) for x in so3.diagnostics(r))
+            ok = np.atleast_1d(np.asarray(so3.is_rotation(r, tol=args.tol)))
+            n += ok.size
+            bad += int((~ok).sum())
+            for i in np.flatnonzero(~ok) if args.failures else range(ok.size):
+                where = int(block.where[i])
+                if args.json:
+                    records.append(
+                        {
+                            block.kind: where,
+                            "defect": float(defect[i]),
+                            "det": float(det[i]),
+                            "is_rotation": bool(ok[i]),
+                        }
+                    )
+                else:
+                    label = f"{block.kind} {where}"
+                    d, t = float(defect[i]), _fmt(float(det[i]))
+                    out.write(f"{label:<24}{d:>12.2e}{t:>22}  {bool(ok[i])}\n")
+            progress.update(ok.size, block.done, block.total)
+    finally:
+        progress.close()
+    if args.json:
+        doc = {"file": args.file, "rows": n, "rotations": n - bad, "records": records}
+        out.write(json.dumps(doc) + "\n")
+    else:
+        out.write(f"{n} rows: {n - bad} rotations, {bad} not\n")
+    return 0 if bad == 0 else 1
+
+
+# ---------------------------------------------------------------------------------- convert
+
+
+def _configure_convert(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("input", metavar="IN", help="input file (.npy, .csv, text; - for stdin)")
+    parser.add_argument("output", metavar="OUT", help="output file (.npy, .csv, text; - stdout)")
+    reps = "rotvec|matrix|quat-xyzw|quat-wxyz|euler:SEQ"
+    parser.add_argument("--from", dest="src", required=True, metavar=reps, help="input rows")
+    parser.add_argument("--to", dest="dst", required=True, metavar=reps, help="output rows")
+    parser.add_argument(
+        "--check",
+        choices=("raise", "project", "none"),
+        default="raise",
+        help="matrix input that is no rotation: fail naming the line (raise, default), use its "
+        "nearest rotation (project), or trust it (none)",
+    )
+    parser.add_argument("--degrees", action="store_true", help="Euler angles in degrees")
+    parser.add_argument(
+        "--chunk", type=int, default=65536, metavar="ROWS", help="rows per block (%(default)s)"
+    )
+    parser.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
+
+
+def _run_convert(args: argparse.Namespace, out: TextIO) -> int:
+    import numpy as np
+
+    from expcoords import _cli_io as cio
+
+    try:
+        src, dst = cio.parse_rep(args.src), cio.parse_rep(args.dst)
+    except ValueError as exc:
+        raise _cli_error(str(exc)) from None
+    if args.chunk < 1:
+        raise _cli_error("--chunk must be at least 1")
+    blocks = cio.read_blocks(args.input, src, chunk=args.chunk)
+    progress = cio.Progress("convert", enabled=not args.quiet)
+    # float32 .npy in -> float32 .npy out; text is always float64
+    first = next(blocks, None)
+    dtype: Any = np.float64
+    if first is not None and first.rows.dtype == np.float32 and args.output.endswith(".npy"):
+        dtype = np.float32
+
+    def pump(f: Any) -> None:
+        writer = cio.open_writer(f, args.output, dst, dtype)
+        for block in itertools.chain([] if first is None else [first], blocks):
+            cio.validate(block, src, args.check)
+            with np.errstate(all="ignore"):
+                rows = cio.convert_block(block.rows, src, dst, args.check, args.degrees)
+            writer.write(np.asarray(rows))
+            progress.update(block.rows.shape[0], block.done, block.total)
+        writer.close()
+
+    try:
+        if args.output == "-":
+            pump(sys.stdout.buffer)
+        else:
+            with cio.atomic_output(args.output) as f:
+                pump(f)
+    finally:
+        progress.close()
+    return 0
+
+
 COMMANDS: list[Command] = [
     Command(
         name="tour",
@@ -63,6 +332,57 @@ COMMANDS: list[Command] = [
         ),
         configure=_configure_tour,
         run=_run_tour,
+    ),
+    Command(
+        name="exp",
+        help="the rotation matrix exp(hat(w)) of a rotation vector",
+        description=(
+            "Print R = exp(hat(w)) (Rodrigues' formula) of the rotation vector w = (WX, WY, WZ) "
+            "in radians, with its angle, axis and orthogonality diagnostics. Numbers are printed "
+            "as the shortest text that reads back to the same float64. Negative numbers such as "
+            "-1e-3 are taken as numbers."
+        ),
+        configure=_configure_exp,
+        run=_run_exp,
+    ),
+    Command(
+        name="log",
+        help="the exponential coordinates w = log(R) of a rotation matrix",
+        description=(
+            "Print the principal logarithm w = log(R), |w| <= π, of the 3×3 matrix R given as "
+            "9 numbers row by row, on the command line or on stdin. At θ = π the sign rule "
+            "applies (the first non-zero component is positive). Exit status 1 when R is not a "
+            "rotation (with --check raise)."
+        ),
+        configure=_configure_log,
+        run=_run_log,
+    ),
+    Command(
+        name="check",
+        help="are the rows of a file rotation matrices? (defect, det per row)",
+        description=(
+            "For each row of 9 numbers (R11 ... R33; an .npy may be (N, 3, 3)) print the "
+            "orthogonality defect max|RᵀR − I|, det R and whether it is a rotation "
+            "(so3.is_rotation), then a summary. Exit status 0 when every row is a rotation, "
+            "1 when some row is not, 2 on malformed input."
+        ),
+        configure=_configure_check,
+        run=_run_check,
+    ),
+    Command(
+        name="convert",
+        help="convert a file of rotations between rotvec, matrix, quaternions and Euler angles",
+        description=(
+            "Convert a file with one rotation per row between representations: rotvec (3 "
+            "numbers, radians), matrix (9, row-major), quat-xyzw / quat-wxyz (4), euler:SEQ (3; "
+            "SEQ like xyz extrinsic or ZYZ intrinsic, scipy's convention). Files are .npy, "
+            ".csv or whitespace text (by extension; - is stdin/stdout); blank lines and # "
+            "comments are skipped. Large files are streamed in blocks, with a progress bar "
+            "when stderr is a terminal. A malformed row stops the conversion with its line "
+            "number and nothing is written: the output appears only when every row converted."
+        ),
+        configure=_configure_convert,
+        run=_run_convert,
     ),
 ]
 
@@ -141,6 +461,11 @@ def main(argv: list[str] | None = None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 1
+    except (_CliError, ValueError, OSError) as exc:  # bad input: one line, no traceback
+        out.flush()
+        text = str(exc) if not isinstance(exc, OSError) else f"{exc.strerror}: {exc.filename}"
+        sys.stderr.write(f"expcoords {args.command}: error: {text}\n")
+        return 1 if isinstance(exc, OSError) else 2
     return status
 
 
