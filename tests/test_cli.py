@@ -28,6 +28,8 @@ SECTIONS = (
     "V. exp is onto but not one-to-one",
     "VI. Euler's theorem",
     "VII. Where the textbook formula loses digits",
+    "VIII. The branches of the logarithm",
+    "IX. Jacobians of exp",
 )
 NUMBER = r"[-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|nan|inf)"
 
@@ -86,7 +88,7 @@ def test_tour_sections_in_order(output: str) -> None:
 
 def test_tour_is_short_and_finite(output: str) -> None:
     lines = output.splitlines()
-    assert 40 <= len(lines) <= 125
+    assert 40 <= len(lines) <= 140
     assert max(len(line) for line in lines) <= 110
     # every example is a valid input: the library must not produce NaN or Inf anywhere
     assert not re.search(r"\b(nan|inf)\b", output), output
@@ -251,6 +253,51 @@ def test_section_vii_precision(output: str) -> None:
     w = (math.pi - 1e-7) * u
     err = float(np.linalg.norm(so3.log(so3.exp(w)) - w))
     assert f"so3.log: {err:.1e}" in near_pi
+
+
+def test_section_viii_branches(output: str) -> None:
+    for k in (-2, -1, 0, 1, 2):
+        marker = f"k={k:+d} |w|="
+        line = line_with(output, marker)
+        norm, residual = re.findall(NUMBER, line.split(marker)[1])[:2]
+        assert float(residual) < 1e-14
+        assert float(norm) == pytest.approx(abs(2.0 + 2.0 * math.pi * k), rel=1e-4)
+    assert "log_branch(R, 0) == log(R): True" in output
+    assert number_after(line_with(output, "= −(2π − θ)u: max diff"), "max diff") < 1e-14
+    assert "the branch k = 1 " in output
+    _t, w, raw, unwrapped = tour.spinning_trajectory(0)
+    jumps = int(np.sum(np.linalg.norm(np.diff(raw, axis=0), axis=-1) > math.pi))
+    assert jumps == 3  # 3.5 turns: the raw log flips at θ = π, 3π, 5π
+    line = line_with(output, "raw so3.log(exp(w(t))):")
+    assert f"{jumps} jumps of |Δw| > π" in line
+    assert number_after(line_with(output, "max |unwrap − w(t)| ="), "w(t)| =") < 1e-13
+    np.testing.assert_allclose(unwrapped, w, rtol=0, atol=1e-13)
+    assert np.all(np.linalg.norm(raw, axis=-1) <= math.pi * (1 + EPS))
+    assert "so3.equivalent(unwrap, raw) everywhere: True" in output
+
+
+def test_section_ix_jacobians(output: str) -> None:
+    line = line_with(output, "J_l = R J_r:")
+    assert number_after(line, "exp(w) J_r| =") < 1e-15
+    assert "J_r = J_lᵀ: True" in line and "J_r(w) = J_l(−w): True" in line
+    assert number_after(line_with(output, "J_l⁻¹ J_l = I"), "max diff") < 1e-15
+    rows = {}
+    for s in ("0.01", "0.0001", "1e-06"):
+        row = next(ln for ln in output.splitlines() if ln.split()[:1] == [s])
+        rows[float(s)] = [float(x) for x in row.split()[1:]]
+    # second order with the Jacobians, first order without
+    for (s1, a), (s2, b) in zip(list(rows.items()), list(rows.items())[1:], strict=False):
+        ratio = s1 / s2
+        assert a[0] / b[0] == pytest.approx(ratio**2, rel=0.05)
+        assert a[1] / b[1] == pytest.approx(ratio**2, rel=0.05)
+        assert a[2] / b[2] == pytest.approx(ratio, rel=0.05)
+    rng = np.random.default_rng([0, 9])
+    w = rng.standard_normal(3)
+    w *= 1.5 / np.linalg.norm(w)
+    v = rng.standard_normal(3)
+    v /= np.linalg.norm(v)
+    left, _right, naive, _ = tour.jacobian_first_order(w, 1e-4 * v)
+    assert f"{left:.1e}" == f"{rows[1e-4][0]:.1e}" and f"{naive:.1e}" == f"{rows[1e-4][2]:.1e}"
 
 
 # ------------------------------------------------------------------------ help and errors

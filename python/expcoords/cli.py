@@ -17,6 +17,7 @@ import re
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, TextIO
 
 __all__ = ["COMMANDS", "Command", "build_parser", "main"]
@@ -45,11 +46,67 @@ def _configure_tour(parser: argparse.ArgumentParser) -> None:
         help="seed of the random examples (default: %(default)s; the output is deterministic)",
     )
 
+    parser.add_argument(
+        "--figures",
+        metavar="DIR",
+        default=None,
+        help="also write the tour's figures (rotation, accuracy, unwrap, jacobian) into DIR "
+        "(needs matplotlib: pip install 'expcoords[plot]')",
+    )
+    parser.add_argument(
+        "--format", choices=("png", "svg", "pdf"), default="png", help="figure format (png)"
+    )
+
 
 def _run_tour(args: argparse.Namespace, out: TextIO) -> int:
     from expcoords import tour  # imported here so that `--help` works without the extension
 
+    if args.figures is not None:
+        _need_matplotlib()
     tour.run(out, seed=args.seed)
+    if args.figures is not None:
+        out.flush()
+        for path in tour.write_figures(args.figures, seed=args.seed, fmt=args.format):
+            sys.stderr.write(f"wrote {path}\n")
+    return 0
+
+
+def _need_matplotlib() -> None:
+    import importlib.util
+
+    if importlib.util.find_spec("matplotlib") is None:
+        raise _CliError("figures need matplotlib: pip install 'expcoords[plot]'")
+
+
+# -------------------------------------------------------------------------------------- plot
+
+
+def _configure_plot(parser: argparse.ArgumentParser) -> None:
+    _numbers_parser(parser)
+    parser.add_argument(
+        "w", nargs="*", type=float, metavar="W", help="the rotation vector WX WY WZ (radians)"
+    )
+    parser.add_argument(
+        "-o", "--output", required=True, metavar="FILE", help="FILE.png, FILE.svg or FILE.pdf"
+    )
+    parser.add_argument(
+        "--accuracy",
+        action="store_true",
+        help="instead: the accuracy figure (error in eps of so3.log, the textbook arccos "
+        "formula and scipy against a 50-digit mpmath reference, θ from 1e-12 to π)",
+    )
+
+
+def _run_plot(args: argparse.Namespace, out: TextIO) -> int:
+    if args.accuracy == bool(args.w) or (args.w and len(args.w) != 3):
+        raise _CliError("give the three numbers WX WY WZ, or --accuracy (not both)")
+    if Path(args.output).suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise _CliError(f"the output must end in .png, .svg or .pdf, got {args.output!r}")
+    _need_matplotlib()
+    from expcoords import plot
+
+    fig = plot.accuracy_figure() if args.accuracy else plot.rotation_figure(args.w)
+    out.write(f"wrote {plot.save(fig, args.output)}\n")
     return 0
 
 
@@ -327,8 +384,10 @@ COMMANDS: list[Command] = [
             "Sastry, A Mathematical Introduction to Robotic Manipulation, §2.2) with live numbers "
             "from expcoords.so3: hat/vee and so(3), Lemma 2.3, Rodrigues' formula against the "
             "power series, Prop. 2.4 (exp lands in SO(3)), Prop. 2.5 (the logarithm, including "
-            "the singular cases θ = 0 and θ = π), non-uniqueness, Euler's theorem, and where the "
-            "textbook arccos formula loses digits. The output is plain text and deterministic."
+            "the singular cases θ = 0 and θ = π), non-uniqueness, Euler's theorem, where the "
+            "textbook arccos formula loses digits, the branches of the logarithm (log_branch, "
+            "log_near, unwrap of a spinning trajectory) and the Jacobians of exp. The output is "
+            "plain text and deterministic; --figures DIR also draws the figures."
         ),
         configure=_configure_tour,
         run=_run_tour,
@@ -383,6 +442,19 @@ COMMANDS: list[Command] = [
         ),
         configure=_configure_convert,
         run=_run_convert,
+    ),
+    Command(
+        name="plot",
+        help="draw a rotation (axis, angle, frames; MLS Fig. 2.2) or the accuracy figure",
+        description=(
+            "Draw the rotation exp(hat(w)) of w = (WX, WY, WZ): its axis ω, the frame before "
+            "(dashed) and after (solid), the arcs swept through the angle θ, and the same "
+            "rotation as (−ω, 2π − θ). With --accuracy instead: the error in eps of so3.log, "
+            "the textbook arccos formula and scipy (if installed) for θ from 1e-12 to π. "
+            "Needs matplotlib (pip install 'expcoords[plot]')."
+        ),
+        configure=_configure_plot,
+        run=_run_plot,
     ),
 ]
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 import sys
 from collections.abc import Callable, Iterable
+from pathlib import Path
 from typing import Any, TextIO
 
 import numpy as np
@@ -21,7 +22,16 @@ from numpy.typing import ArrayLike, NDArray
 
 from expcoords import so3
 
-__all__ = ["lines", "random_rotation", "run", "textbook_log"]
+__all__ = [
+    "FIGURE_W",
+    "jacobian_first_order",
+    "lines",
+    "random_rotation",
+    "run",
+    "spinning_trajectory",
+    "textbook_log",
+    "write_figures",
+]
 
 F64 = NDArray[np.float64]
 
@@ -361,6 +371,116 @@ def _precision(seed: int) -> list[str]:
     return out
 
 
+def spinning_trajectory(seed: int = 0, n: int = 121) -> tuple[F64, F64, F64, F64]:
+    """The trajectory of section VIII: three and a half turns about a slowly precessing axis.
+
+    Returns ``(t, w, raw, unwrapped)``: the times (n,), the true continuous rotation vectors
+    w(t) (n, 3) with |w| growing from 0.1 to 7π, their principal logs ``so3.log(so3.exp(w))``
+    and ``so3.unwrap`` of those.
+    """
+    rng = _rng(seed, 8)
+    t = np.linspace(0.0, 1.0, n)
+    tilt = 0.3 + 0.1 * rng.random()
+    axis = np.stack([tilt * np.cos(2.0 * t), tilt * np.sin(2.0 * t), np.ones_like(t)], axis=-1)
+    axis /= np.linalg.norm(axis, axis=-1, keepdims=True)
+    angle = 0.1 + (7.0 * math.pi - 0.1) * t
+    w = _f64(angle[:, None] * axis)
+    raw = _f64(so3.log(so3.exp(w)))
+    return _f64(t), w, raw, _f64(so3.unwrap(raw))
+
+
+def jacobian_first_order(w: ArrayLike, d: ArrayLike) -> tuple[float, float, float, float]:
+    """The residuals of section IX for a perturbation d of w.
+
+    Returns ``(left, right, naive_left, naive_right)``: max|exp(w + d) − exp(J_l d) exp(w)|,
+    max|exp(w + d) − exp(w) exp(J_r d)|, and the same without the Jacobians (exp(d) exp(w),
+    exp(w) exp(d)).
+    """
+    w, d = _f64(w), _f64(d)
+    r, target = _f64(so3.exp(w)), _f64(so3.exp(w + d))
+    jl, jr = _f64(so3.left_jacobian(w)), _f64(so3.right_jacobian(w))
+    return (
+        _maxabs(target - _f64(so3.exp(jl @ d)) @ r),
+        _maxabs(target - r @ _f64(so3.exp(jr @ d))),
+        _maxabs(target - _f64(so3.exp(d)) @ r),
+        _maxabs(target - r @ _f64(so3.exp(d))),
+    )
+
+
+def _branches(seed: int) -> list[str]:
+    rng = _rng(seed, 7)
+    u = _unit(rng)
+    theta = 2.0
+    r = _f64(so3.exp(theta * u))
+    out = [
+        "",
+        "VIII. The branches of the logarithm: every log of R is (θ + 2πk)u (so3.log_branch)",
+        f"  R = exp(θu), θ = {_g(theta)}, u = {_v(u, 5)} (random):",
+    ]
+    cells = []
+    for k in (-2, -1, 0, 1, 2):
+        wk = _f64(so3.log_branch(r, k))
+        cells.append(f"k={k:+d} |w|={_g(np.linalg.norm(wk), 5):<7} {_diff(so3.exp(wk), r)}")
+    out += [
+        "    max |exp(log_branch(R, k)) − R|:",
+        "      " + "   ".join(cells[:3]),
+        "      " + "   ".join(cells[3:]),
+        f"    log_branch(R, 0) == log(R): "
+        f"{bool(np.array_equal(so3.log_branch(r, 0), so3.log(r)))};  "
+        f"log_branch(R, −1) = −(2π − θ)u: max diff "
+        f"{_diff(so3.log_branch(r, -1), -(2.0 * math.pi - theta) * u)}",
+    ]
+    ref = 8.0 * u
+    near = _f64(so3.log_near(r, ref))
+    k_near = round((float(np.linalg.norm(near)) - theta) / (2.0 * math.pi))
+    out.append(
+        f"  so3.log_near(R, ref = 8u) = {_v(near, 5)}: the branch k = {k_near} "
+        f"(|w| = θ + 2π = {_g(np.linalg.norm(near), 6)})"
+    )
+    t, w, raw, unwrapped = spinning_trajectory(seed)
+    raw_steps = np.linalg.norm(np.diff(raw, axis=0), axis=-1)
+    un_steps = np.linalg.norm(np.diff(unwrapped, axis=0), axis=-1)
+    true_steps = np.linalg.norm(np.diff(w, axis=0), axis=-1)
+    out += [
+        f"  A trajectory spinning 3.5 turns about a precessing axis, {t.size} samples, |w(t)| "
+        f"0.1 → 7π:",
+        f"    raw so3.log(exp(w(t))): {int(np.sum(raw_steps > math.pi))} jumps of |Δw| > π "
+        f"(largest {_g(raw_steps.max(), 4)}); |log| ≤ π always",
+        f"    so3.unwrap(raw): largest step {_g(un_steps.max(), 4)} "
+        f"(true {_g(true_steps.max(), 4)}); max |unwrap − w(t)| = {_diff(unwrapped, w)}",
+        f"    so3.equivalent(unwrap, raw) everywhere: "
+        f"{bool(np.all(so3.equivalent(unwrapped, raw)))}",
+    ]
+    return out
+
+
+def _jacobians(seed: int) -> list[str]:
+    rng = _rng(seed, 9)
+    w = 1.5 * _unit(rng)
+    r = _f64(so3.exp(w))
+    jl, jr = _f64(so3.left_jacobian(w)), _f64(so3.right_jacobian(w))
+    out = [
+        "",
+        "IX. Jacobians of exp: a perturbation d of w moves R on the left by J_l d, on the right "
+        "by J_r d",
+        f"  w = {_v(w, 5)} (random, θ = 1.5): so3.left_jacobian(w) =",
+        *_matrix(jl, "    ", 6),
+        f"    J_l = R J_r: max |J_l − exp(w) J_r| = {_diff(jl, r @ jr)};  J_r = J_lᵀ: "
+        f"{bool(np.array_equal(jr, jl.T))};  J_r(w) = J_l(−w): "
+        f"{bool(np.array_equal(jr, so3.left_jacobian(-w)))}",
+        f"    J_l⁻¹ J_l = I: max diff {_diff(_f64(so3.left_jacobian_inv(w)) @ jl, np.eye(3))}",
+        "  exp(w + d) ≈ exp(J_l d) exp(w) ≈ exp(w) exp(J_r d), d = s·(random unit):",
+        f"    {'s':>7}  {'left (J_l)':>11}{'right (J_r)':>12}  {'exp(d) exp(w)':>14}"
+        f"{'exp(w) exp(d)':>14}",
+    ]
+    v = _unit(rng)
+    for s in (1e-2, 1e-4, 1e-6):
+        left, right, nl, nr = jacobian_first_order(w, s * v)
+        out.append(f"    {_g(s, 1):>7}  {_e(left):>11}{_e(right):>12}  {_e(nl):>14}{_e(nr):>14}")
+    out.append("    with the Jacobian the error falls as s² (second order), without it as s.")
+    return out
+
+
 _SECTIONS: tuple[Callable[[int], list[str]], ...] = (
     _skew,
     _series,
@@ -369,6 +489,8 @@ _SECTIONS: tuple[Callable[[int], list[str]], ...] = (
     _nonunique,
     _euler,
     _precision,
+    _branches,
+    _jacobians,
 )
 
 
@@ -379,6 +501,31 @@ def lines(seed: int = 0) -> list[str]:
         for section in _SECTIONS:
             out += section(seed)
     return out
+
+
+#: The rotation drawn by ``--figures`` (the example of section IV).
+FIGURE_W = (0.5, -0.4, 1.1)
+
+
+def write_figures(folder: str | Path, seed: int = 0, fmt: str = "png") -> list[Path]:
+    """Write the tour's figures into ``folder`` (created if missing); needs matplotlib.
+
+    ``rotation``: section IV's example rotation, its axis, angle and the equivalent (−ω, 2π − θ)
+    (MLS Fig. 2.2); ``accuracy``: section VII, the log's error in eps from θ = 1e-12 to π;
+    ``unwrap``: section VIII's spinning trajectory; ``jacobian``: section IX's first-order
+    residuals.  Returns the paths written.
+    """
+    from expcoords import plot
+
+    out = Path(folder)
+    out.mkdir(parents=True, exist_ok=True)
+    figures: dict[str, Callable[[], Any]] = {
+        "rotation": lambda: plot.rotation_figure(FIGURE_W),
+        "accuracy": lambda: plot.accuracy_figure(seed=seed),
+        "unwrap": lambda: plot.unwrap_figure(seed),
+        "jacobian": lambda: plot.jacobian_figure(seed),
+    }
+    return [plot.save(make(), out / f"{name}.{fmt}") for name, make in figures.items()]
 
 
 def run(file: TextIO | None = None, seed: int = 0) -> None:
