@@ -34,18 +34,20 @@ import time
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import IO, Any, BinaryIO, Literal
+from typing import IO, TYPE_CHECKING, Any, BinaryIO, Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
 from expcoords import so3
 
+if TYPE_CHECKING:
+    _Check = Literal["raise", "project", "none"]
+
 __all__ = [
     "CHUNK",
     "FORMATS",
     "Block",
-    "Check",
     "InputError",
     "Progress",
     "Rep",
@@ -67,7 +69,6 @@ _WIDTH = {"rotvec": 3, "matrix": 9, "quat-xyzw": 4, "quat-wxyz": 4, "euler": 3}
 _EULER_SEQ = re.compile(r"^(?:[xyz]{3}|[XYZ]{3})$")
 
 Floats = NDArray[np.floating[Any]]
-Check = Literal["raise", "project", "none"]
 
 
 class InputError(ValueError):
@@ -122,7 +123,7 @@ def to_matrix(rep: Rep, rows: Floats, degrees: bool = False) -> Floats:
     return so3.from_quat(rows, order=rep.order)
 
 
-def from_matrix(rep: Rep, r: Floats, check: Check = "none", degrees: bool = False) -> Floats:
+def from_matrix(rep: Rep, r: Floats, check: _Check = "none", degrees: bool = False) -> Floats:
     """Rows (n, rep.width) of the rotation matrices ``r`` (n, 3, 3)."""
     if rep.name == "rotvec":
         return so3.log(r, check=check)
@@ -136,7 +137,7 @@ def from_matrix(rep: Rep, r: Floats, check: Check = "none", degrees: bool = Fals
 
 
 def convert_block(
-    rows: Floats, src: Rep, dst: Rep, check: Check = "raise", degrees: bool = False
+    rows: Floats, src: Rep, dst: Rep, check: _Check = "raise", degrees: bool = False
 ) -> Floats:
     """Convert validated rows from ``src`` to ``dst``.
 
@@ -150,7 +151,7 @@ def convert_block(
     if src.name.startswith("quat") and dst.name == "rotvec":
         return so3.rotvec_from_quat(rows, order=src.order)
     r = to_matrix(src, rows, degrees)
-    mcheck: Check = check if src.name == "matrix" else "none"
+    mcheck: _Check = check if src.name == "matrix" else "none"
     if mcheck == "raise":
         mcheck = "none"  # validated row by row by the caller, with line numbers
     if mcheck == "project" and dst.name != "matrix":
@@ -232,7 +233,7 @@ def _read_npy(path: str, rep: Rep, chunk: int) -> Iterator[Block]:
         yield Block(np.zeros((0, rep.width), dtype), np.zeros(0, np.int64), "row", path, 0, 0)
         return
     for start in range(0, n, chunk):
-        rows = np.array(data[start : start + chunk], dtype=dtype)
+        rows: Any = np.array(data[start : start + chunk], dtype=dtype)
         where = np.arange(start, start + rows.shape[0], dtype=np.int64)
         block = Block(rows, where, "row", path, start + rows.shape[0], n)
         _check_finite(block)
@@ -313,7 +314,7 @@ def _check_finite(block: Block) -> None:
         )
 
 
-def validate(block: Block, rep: Rep, check: Check) -> None:
+def validate(block: Block, rep: Rep, check: _Check) -> None:
     """Reject rows that are no rotation (matrix input, ``check="raise"``) or zero quaternions."""
     rows = block.rows
     if rep.name == "matrix" and check == "raise" and rows.shape[0]:
