@@ -5,7 +5,7 @@ export PATH := $(abspath $(VENV))/bin:$(PATH)
 # Dev-mode numerics are the release numerics: build the extension optimised.
 MATURIN_FLAGS ?= --release
 
-.PHONY: demo test build venv rust-test py-test lint bench clean
+.PHONY: demo test build venv rust-test py-test lint bench docs clean
 
 $(VENV)/.stamp: requirements-dev.txt
 	python3 -m venv $(VENV)
@@ -33,10 +33,14 @@ py-test: build
 	$(PY) -m mypy python/expcoords
 	$(PY) -m mypy.stubtest expcoords --allowlist stubtest-allowlist.txt
 
-test: rust-test py-test
+test: rust-test py-test docs
+
+# The documentation site (Sphinx, numpydoc, pydata-sphinx-theme); warnings are errors.
+docs: build
+	$(PY) -m sphinx -b html -W --keep-going -q docs docs/_build/html
 
 bench: build
 	$(PY) benchmarks/bench.py
 
 clean:
-	rm -rf $(VENV) target
+	rm -rf $(VENV) target docs/_build docs/_generated

@@ -1,0 +1,121 @@
+"""Sphinx configuration of the expcoords documentation (``make docs``)."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import expcoords
+
+project = "expcoords"
+author = "the expcoords authors"
+copyright = "the expcoords authors"
+release = expcoords.__version__
+version = release
+
+extensions = [
+    "sphinx.ext.autodoc",
+    "sphinx.ext.mathjax",
+    "sphinx.ext.intersphinx",
+    "numpydoc",
+]
+# The compiled functions are builtins; their numpydoc docstrings are rendered per function
+# (api.rst lists them, generated below from expcoords.so3.__all__).
+autodoc_default_options = {"members": False}
+numpydoc_show_class_members = False
+numpydoc_class_members_toctree = False
+numpydoc_xref_param_type = False
+numpydoc_validation_checks: set[str] = set()
+intersphinx_mapping: dict[str, tuple[str, str | None]] = {}
+exclude_patterns = ["_build"]
+templates_path: list[str] = []
+html_theme = "pydata_sphinx_theme"
+html_title = f"expcoords {release}"
+html_theme_options = {"navigation_with_keys": False, "show_toc_level": 2}
+html_static_path = ["_static"]
+html_show_sourcelink = False
+
+HERE = Path(__file__).resolve().parent
+GENERATED = HERE / "_generated"
+
+
+def _write_if_changed(path: Path, text: str) -> None:
+    if not path.exists() or path.read_text(encoding="utf-8") != text:
+        path.write_text(text, encoding="utf-8")
+
+
+def _api_list() -> str:
+    """One autofunction per public name of expcoords.so3, grouped as in the stubs."""
+    from expcoords import so3
+
+    groups = {
+        "Core: hat/vee, exp, log, axis–angle, validation": [
+            "hat", "vee", "exp", "log", "axis_angle", "from_axis_angle", "is_rotation",
+            "diagnostics", "nearest_rotation",
+        ],
+        "Branches of the logarithm": ["log_branch", "log_near", "unwrap", "equivalent"],
+        "Jacobians": [
+            "left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv",
+            "exp_derivative", "left_jacobian_apply", "right_jacobian_apply",
+            "left_jacobian_inv_apply", "right_jacobian_inv_apply",
+        ],
+    }  # fmt: skip
+    listed = {n for names in groups.values() for n in names}
+    groups["Rotation toolkit"] = [n for n in so3.__all__ if n not in listed]
+    out = []
+    for title, names in groups.items():
+        out += [title, "-" * len(title), ""]
+        out += [f".. autofunction:: expcoords.so3.{n}" + "\n" for n in names if n in so3.__all__]
+    missing = sorted(set(so3.__all__) - {n for ns in groups.values() for n in ns})
+    assert not missing, missing
+    return "\n".join(out) + "\n"
+
+
+def _markdown_table_to_rst(md: str) -> str:
+    """The first pipe table of ``md`` as an rst list-table (other lines become paragraphs)."""
+    rows = [ln for ln in md.splitlines() if ln.startswith("|")]
+    cells = [[c.strip() for c in r.strip().strip("|").split("|")] for r in rows]
+    cells = [r for r in cells if not all(re.fullmatch(r":?-+:?", c) for c in r)]
+    out = [".. list-table::", "   :header-rows: 1", ""]
+    for row in cells:
+        for k, c in enumerate(row):
+            text = c.replace("`", "``") or " "  # **NO** stays bold
+            out.append(("   * - " if k == 0 else "     - ") + text)
+    notes = [ln for ln in md.splitlines() if ln.strip() and not ln.startswith(("|", "#"))]
+    return "\n".join(out) + "\n\n" + "\n\n".join(notes) + "\n"
+
+
+GENERATED.mkdir(exist_ok=True)
+_write_if_changed(GENERATED / "api_list.rst", _api_list())
+_write_if_changed(
+    GENERATED / "accuracy_table.rst",
+    _markdown_table_to_rst((HERE / "accuracy_table.md").read_text(encoding="utf-8")),
+)
+
+
+_LITERAL = re.compile(r"(``.+?``)")
+
+
+def escape_bars(line: str) -> str:
+    """``|x|`` (absolute values) would be rst substitutions: escape ``|`` outside ``literals``."""
+    parts = _LITERAL.split(line)
+    return "".join(p if k % 2 else p.replace("|", r"\|") for k, p in enumerate(parts))
+
+
+def _escape_docstring(app: object, what: str, name: str, obj: object, options: object,
+                      lines: list[str]) -> None:  # fmt: skip
+    in_code = False
+    for i, line in enumerate(lines):
+        stripped = line.strip()
+        if stripped.startswith(">>>") or stripped.startswith("..."):
+            continue
+        if in_code and line and not line[0].isspace():
+            in_code = False
+        if not in_code:
+            lines[i] = escape_bars(line)
+        if stripped.endswith("::") or stripped.startswith(".. code-block"):
+            in_code = True
+
+
+def setup(app: object) -> None:
+    app.connect("autodoc-process-docstring", _escape_docstring, priority=100)  # type: ignore[attr-defined]
