@@ -13,6 +13,9 @@ macro_rules! dispatch {
 }
 
 mod arrays;
+mod se2;
+mod se3;
+mod so2;
 mod so3;
 mod so3_branch;
 mod so3_jacobian;
@@ -22,5 +25,8 @@ mod so3_toolkit;
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     so3::register(m)?;
+    se3::register(m)?;
+    so2::register(m)?;
+    se2::register(m)?;
     Ok(())
 }

@@ -32,6 +32,9 @@
 mod lanes;
 mod poly;
 mod real;
+pub mod se2;
+pub mod se3;
+pub mod so2;
 pub mod so3;
 
 pub use real::Real;

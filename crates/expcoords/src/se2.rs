@@ -1,0 +1,187 @@
+//! Planar rigid motions SE(2) and their twists se(2) (MLS §2.3, the planar case).
+//!
+//! An element is the homogeneous 3×3 matrix `[[R(θ), p], [0, 0, 1]]`, row-major `[[T; 3]; 3]`,
+//! bottom row exactly (0, 0, 1); a twist is `(v_x, v_y, θ)`, translation first as in MLS.
+//!
+//! `exp(v, θ) = [[R(θ), V(θ) v], [0, 1]]`, `V = [[A, −Bθ], [Bθ, A]]`, A = sin θ/θ,
+//! Bθ = (1 − cos θ)/θ = sin(θ/2)·(sin(θ/2)/(θ/2)); `log` inverts it with
+//! `V⁻¹ = [[α, h], [−h, α]]`, h = θ/2, α = h·cot h = cos h/(sin h/h). Neither needs a series:
+//! sin x/x has no cancellation (only 0/0 at exactly 0, where A = 1, Bθ = 0, α = 1), and the
+//! half-angle form avoids 1 − cos θ.
+
+use crate::Real;
+use crate::se3::Invalid;
+use crate::so2::{self, Mat2};
+use crate::so3::Mat3;
+
+/// An se(2) twist (v_x, v_y, θ).
+pub type Twist2<T> = [T; 3];
+
+#[inline(always)]
+fn finite<T: Real>(m: &Mat3<T>) -> bool {
+    m.iter().flatten().all(|x| x.is_finite())
+}
+
+#[inline(always)]
+fn nan<T: Real>() -> Mat3<T> {
+    [[T::NAN; 3], [T::NAN; 3], [T::ZERO, T::ZERO, T::ONE]]
+}
+
+#[inline(always)]
+fn assemble<T: Real>(r: &Mat2<T>, p: &[T; 2]) -> Mat3<T> {
+    [
+        [r[0][0], r[0][1], p[0]],
+        [r[1][0], r[1][1], p[1]],
+        [T::ZERO, T::ZERO, T::ONE],
+    ]
+}
+
+#[inline(always)]
+fn parts<T: Real>(g: &Mat3<T>) -> (Mat2<T>, [T; 2]) {
+    ([[g[0][0], g[0][1]], [g[1][0], g[1][1]]], [g[0][2], g[1][2]])
+}
+
+/// sin x/x (1 at 0).
+#[inline(always)]
+fn sinc<T: Real>(x: T, s: T) -> T {
+    if x == T::ZERO { T::ONE } else { s / x }
+}
+
+/// The 3×3 matrix of a twist, `[[0, −θ, v_x], [θ, 0, v_y], [0, 0, 0]]`. Exact.
+///
+/// ```
+/// assert_eq!(expcoords::se2::hat(&[1.0f64, 2.0, 3.0]), [[0.0, -3.0, 1.0], [3.0, 0.0, 2.0], [0.0, 0.0, 0.0]]);
+/// ```
+#[inline]
+pub fn hat<T: Real>(xi: &Twist2<T>) -> Mat3<T> {
+    let o = T::ZERO;
+    [[o, -xi[2], xi[0]], [xi[2], o, xi[1]], [o, o, o]]
+}
+
+/// The twist of a 3×3 matrix: (X₀₂, X₁₂, (X₁₀ − X₀₁)/2); `vee(hat(ξ)) == ξ` bitwise.
+///
+/// ```
+/// use expcoords::se2::{hat, vee};
+/// assert_eq!(vee(&hat(&[1.0f64, -2.0, 0.5])), [1.0, -2.0, 0.5]);
+/// ```
+#[inline]
+pub fn vee<T: Real>(x: &Mat3<T>) -> Twist2<T> {
+    [x[0][2], x[1][2], x[1][0] * T::HALF - x[0][1] * T::HALF]
+}
+
+/// The exponential of an se(2) twist, `[[R(θ), V(θ) v], [0, 0, 1]]` (module docs). Exact at
+/// θ = 0 (p = v bitwise), no series needed at any θ. Non-finite input gives NaN in the top rows.
+///
+/// ```
+/// use expcoords::se2::exp;
+/// let g = exp(&[1.0f64, 2.0, 0.0]);
+/// assert_eq!(g, [[1.0, 0.0, 1.0], [0.0, 1.0, 2.0], [0.0, 0.0, 1.0]]);
+/// ```
+#[inline]
+pub fn exp<T: Real>(xi: &Twist2<T>) -> Mat3<T> {
+    if !xi.iter().all(|x| x.is_finite()) {
+        return nan();
+    }
+    let t = xi[2];
+    let h = t * T::HALF;
+    let (st, _) = t.sin_cos();
+    let (sh, _) = h.sin_cos();
+    let a = sinc(t, st);
+    let bt = sh * sinc(h, sh);
+    let (vx, vy) = (xi[0], xi[1]);
+    assemble(&so2::exp(t), &[a * vx - bt * vy, bt * vx + a * vy])
+}
+
+/// Principal exponential coordinates of a planar rigid motion: θ = [`so2::log`] in (−π, π],
+/// v = V⁻¹(θ)·p (module docs). Exact at θ = 0 and θ = π. No validation (see [`log_checked`]);
+/// the bottom row is ignored; non-finite input gives NaN.
+///
+/// ```
+/// use expcoords::se2::{exp, log};
+/// let xi = [0.5f64, -1.0, 3.0];
+/// let back = log(&exp(&xi));
+/// assert!((0..3).all(|i| (back[i] - xi[i]).abs() < 1e-15));
+/// ```
+#[inline]
+pub fn log<T: Real>(g: &Mat3<T>) -> Twist2<T> {
+    if !finite(g) {
+        return [T::NAN; 3];
+    }
+    let (r, p) = parts(g);
+    let t = so2::log(&r);
+    let h = t * T::HALF;
+    let (sh, ch) = h.sin_cos();
+    let al = ch / sinc(h, sh);
+    [al * p[0] + h * p[1], al * p[1] - h * p[0], t]
+}
+
+/// [`log`] after checking the rotation block (det > 0, max|RᵀR − I| ≤ `tol`) and the bottom row
+/// (within `tol` of (0, 0, 1)). Non-finite input passes (its log is NaN).
+///
+/// ```
+/// use expcoords::se2::log_checked;
+/// assert!(log_checked(&[[1.0f64, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 1.0]], 1e-5).is_err());
+/// ```
+pub fn log_checked<T: Real>(g: &Mat3<T>, tol: T) -> Result<Twist2<T>, Invalid<T>> {
+    if finite(g) {
+        let (r, _) = parts(g);
+        so2::log_checked(&r, tol).map_err(Invalid::Rotation)?;
+        let b = g[2];
+        let defect = b[0].abs().max(b[1].abs()).max((b[2] - T::ONE).abs());
+        if defect > tol {
+            return Err(Invalid::BottomRow { defect, tol });
+        }
+    }
+    Ok(log(g))
+}
+
+/// The composition `a · b` (apply `b` first); the bottom row of the result is exactly (0, 0, 1).
+///
+/// ```
+/// use expcoords::se2::{compose, exp};
+/// let a = exp(&[1.0f64, 0.0, 0.0]);
+/// assert_eq!(compose(&a, &a)[0][2], 2.0);
+/// ```
+#[inline]
+pub fn compose<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> Mat3<T> {
+    if !(finite(a) && finite(b)) {
+        return nan();
+    }
+    let (ra, pa) = parts(a);
+    let (rb, pb) = parts(b);
+    let q = so2::act(&ra, &pb);
+    assemble(&so2::compose(&ra, &rb), &[q[0] + pa[0], q[1] + pa[1]])
+}
+
+/// The inverse motion `[[Rᵀ, −Rᵀ p], [0, 1]]`.
+///
+/// ```
+/// use expcoords::se2::{exp, inverse};
+/// assert_eq!(inverse(&exp(&[1.0f64, 2.0, 0.0]))[1][2], -2.0);
+/// ```
+#[inline]
+pub fn inverse<T: Real>(g: &Mat3<T>) -> Mat3<T> {
+    if !finite(g) {
+        return nan();
+    }
+    let (r, p) = parts(g);
+    let rt = so2::inverse(&r);
+    let q = so2::act(&rt, &p);
+    assemble(&rt, &[-q[0], -q[1]])
+}
+
+/// The action on a planar point, `R x + p`. Non-finite input gives NaN.
+///
+/// ```
+/// use expcoords::se2::{act, exp};
+/// assert_eq!(act(&exp(&[1.0f64, 2.0, 0.0]), &[1.0, 1.0]), [2.0, 3.0]);
+/// ```
+#[inline]
+pub fn act<T: Real>(g: &Mat3<T>, x: &[T; 2]) -> [T; 2] {
+    if !(finite(g) && x.iter().all(|c| c.is_finite())) {
+        return [T::NAN; 2];
+    }
+    let (r, p) = parts(g);
+    let q = so2::act(&r, x);
+    [q[0] + p[0], q[1] + p[1]]
+}

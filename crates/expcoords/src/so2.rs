@@ -1,0 +1,134 @@
+//! The planar rotation group SO(2) and its Lie algebra so(2) ≅ ℝ (MLS §2.2, the planar case).
+//!
+//! An element is the 2×2 matrix `[[cos θ, −sin θ], [sin θ, cos θ]]`, row-major `[[T; 2]; 2]`;
+//! its exponential coordinate is the angle θ. The principal log is in (−π, π].
+
+use crate::Real;
+use crate::so3::Invalid;
+
+/// A 2×2 matrix, row-major.
+pub type Mat2<T> = [[T; 2]; 2];
+
+/// The 2×2 skew matrix of an angle, `[[0, −θ], [θ, 0]]`. Exact.
+///
+/// ```
+/// assert_eq!(expcoords::so2::hat(2.0f64), [[0.0, -2.0], [2.0, 0.0]]);
+/// ```
+#[inline]
+pub fn hat<T: Real>(theta: T) -> Mat2<T> {
+    [[T::ZERO, -theta], [theta, T::ZERO]]
+}
+
+/// The angle of a 2×2 matrix's skew part, `(S₁₀ − S₀₁)/2`; `vee(hat(θ)) == θ` bitwise.
+///
+/// ```
+/// assert_eq!(expcoords::so2::vee(&[[0.0f64, -2.0], [2.0, 0.0]]), 2.0);
+/// ```
+#[inline]
+pub fn vee<T: Real>(s: &Mat2<T>) -> T {
+    s[1][0] * T::HALF - s[0][1] * T::HALF
+}
+
+/// The rotation by θ: `[[cos θ, −sin θ], [sin θ, cos θ]]` (correctly rounded sin/cos within an
+/// ulp; any finite θ; NaN/±∞ gives NaN).
+///
+/// ```
+/// let r = expcoords::so2::exp(0.0f64);
+/// assert_eq!(r, [[1.0, 0.0], [0.0, 1.0]]);
+/// ```
+#[inline]
+pub fn exp<T: Real>(theta: T) -> Mat2<T> {
+    if !theta.is_finite() {
+        return [[T::NAN; 2]; 2];
+    }
+    let (s, c) = theta.sin_cos();
+    [[c, -s], [s, c]]
+}
+
+/// The principal angle in (−π, π] of a rotation: `atan2(R₁₀ − R₀₁, R₀₀ + R₁₁)` (the angle of the
+/// nearest rotation for a slightly perturbed matrix; exact at 0 and π, no acos). −π is mapped
+/// to π. No validation (see [`log_checked`]); non-finite input gives NaN.
+///
+/// ```
+/// use expcoords::so2::{exp, log};
+/// assert_eq!(log(&exp(1e-300f64)), 1e-300);
+/// assert_eq!(log(&[[-1.0f64, 0.0], [0.0, -1.0]]), std::f64::consts::PI);
+/// ```
+#[inline]
+pub fn log<T: Real>(r: &Mat2<T>) -> T {
+    if !r.iter().flatten().all(|x| x.is_finite()) {
+        return T::NAN;
+    }
+    let t = (r[1][0] - r[0][1]).atan2(r[0][0] + r[1][1]);
+    if t == -T::PI { T::PI } else { t }
+}
+
+/// det and max|RᵀR − I| of a 2×2 matrix.
+pub fn diagnostics<T: Real>(r: &Mat2<T>) -> (T, T) {
+    let det = r[0][0] * r[1][1] - r[0][1] * r[1][0];
+    let a = r[0][0] * r[0][0] + r[1][0] * r[1][0] - T::ONE;
+    let b = r[0][1] * r[0][1] + r[1][1] * r[1][1] - T::ONE;
+    let c = r[0][0] * r[0][1] + r[1][0] * r[1][1];
+    (det, a.abs().max(b.abs()).max(c.abs()))
+}
+
+/// [`log`] after checking det > 0 and max|RᵀR − I| ≤ `tol` (non-finite input passes, giving NaN).
+///
+/// ```
+/// use expcoords::so2::log_checked;
+/// assert!(log_checked(&[[1.0f64, 0.0], [0.0, -1.0]], 1e-5).is_err());
+/// ```
+pub fn log_checked<T: Real>(r: &Mat2<T>, tol: T) -> Result<T, Invalid<T>> {
+    if r.iter().flatten().all(|x| x.is_finite()) {
+        let (det, defect) = diagnostics(r);
+        if det <= T::ZERO || defect > tol {
+            return Err(Invalid::NotRotation { det, defect, tol });
+        }
+    }
+    Ok(log(r))
+}
+
+/// The composition `a · b` (apply `b` first), a plain 2×2 product.
+///
+/// ```
+/// use expcoords::so2::{compose, exp, log};
+/// assert!((log(&compose(&exp(0.25f64), &exp(0.5))) - 0.75).abs() < 1e-16);
+/// ```
+#[inline]
+pub fn compose<T: Real>(a: &Mat2<T>, b: &Mat2<T>) -> Mat2<T> {
+    [
+        [
+            a[0][0] * b[0][0] + a[0][1] * b[1][0],
+            a[0][0] * b[0][1] + a[0][1] * b[1][1],
+        ],
+        [
+            a[1][0] * b[0][0] + a[1][1] * b[1][0],
+            a[1][0] * b[0][1] + a[1][1] * b[1][1],
+        ],
+    ]
+}
+
+/// The inverse rotation, the transpose (exact).
+///
+/// ```
+/// use expcoords::so2::{exp, inverse};
+/// assert_eq!(inverse(&exp(0.5f64)), exp(-0.5));
+/// ```
+#[inline]
+pub fn inverse<T: Real>(r: &Mat2<T>) -> Mat2<T> {
+    [[r[0][0], r[1][0]], [r[0][1], r[1][1]]]
+}
+
+/// Rotate a planar vector, `R x`.
+///
+/// ```
+/// use expcoords::so2::act;
+/// assert_eq!(act(&[[0.0f64, -1.0], [1.0, 0.0]], &[1.0, 2.0]), [-2.0, 1.0]);
+/// ```
+#[inline]
+pub fn act<T: Real>(r: &Mat2<T>, x: &[T; 2]) -> [T; 2] {
+    [
+        r[0][0] * x[0] + r[0][1] * x[1],
+        r[1][0] * x[0] + r[1][1] * x[1],
+    ]
+}
