@@ -122,8 +122,14 @@ def log(g: np.ndarray, start: np.ndarray) -> np.ndarray:
             e = mp.expm(hat6(x))
             # residual in the left tangent space: target e^-1 ≈ exp(delta) ⇒ delta ≈ vee(r - I)
             r = target * mp.inverse(e)
-            d = [r[0, 3], r[1, 3], r[2, 3], (r[2, 1] - r[1, 2]) / 2, (r[0, 2] - r[2, 0]) / 2,
-                 (r[1, 0] - r[0, 1]) / 2]
+            d = [
+                r[0, 3],
+                r[1, 3],
+                r[2, 3],
+                (r[2, 1] - r[1, 2]) / 2,
+                (r[0, 2] - r[2, 0]) / 2,
+                (r[1, 0] - r[0, 1]) / 2,
+            ]
             jl = jl_series(x)
             step = mp.lu_solve(jl, mp.matrix(d))
             x = [x[i] + step[i] for i in range(6)]
@@ -151,7 +157,11 @@ def theta_conditioning(xi: np.ndarray, eps: float) -> dict[str, float]:
         }
         for k, (m, n) in pairs.items():
             out[k] = float(
-                max(abs(m[i, j] - n[i, j]) / max(1, abs(m[i, j])) for i in range(6) for j in range(6))
+                max(
+                    abs(m[i, j] - n[i, j]) / max(1, abs(m[i, j]))
+                    for i in range(6)
+                    for j in range(6)
+                )
                 / eps
             )
         return out

@@ -29,3 +29,26 @@ def test_docstring_examples_run(func: object) -> None:
     runner.run(test)
     result = runner.summarize(verbose=False)
     assert result.failed == 0
+
+
+# --- se3, so2, se2: the same checks. ---
+from expcoords import se2, se3, so2  # noqa: E402
+
+RIGID = [getattr(m, name) for m in (se3, so2, se2) for name in m.__all__]
+
+
+@pytest.mark.parametrize("func", RIGID, ids=lambda f: f"{f.__module__}.{f.__name__}")
+def test_rigid_docstring_has_the_numpydoc_sections(func: object) -> None:
+    test_docstring_has_the_numpydoc_sections(func)
+
+
+@pytest.mark.parametrize("func", RIGID, ids=lambda f: f"{f.__module__}.{f.__name__}")
+def test_rigid_docstring_examples_run(func: object) -> None:
+    doc = getattr(func, "__doc__", None) or ""
+    parser = doctest.DocTestParser()
+    globs = {"np": np, "so3": so3, "se3": se3, "so2": so2, "se2": se2}
+    test = parser.get_doctest(doc, globs, func.__name__, None, 0)  # type: ignore[attr-defined]
+    assert test.examples, "no examples"
+    runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
+    runner.run(test)
+    assert runner.summarize(verbose=False).failed == 0

@@ -35,11 +35,15 @@ def _unit(rng: np.random.Generator) -> np.ndarray:
 def _regimes() -> dict[str, list[np.ndarray]]:
     rng = np.random.default_rng(6)
     out: dict[str, list[np.ndarray]] = {}
-    out["pure_translation"] = [np.r_[rng.normal(size=3) * s, 0, 0, 0] for s in (1e-300, 1, 1e3, 1e30)]
+    out["pure_translation"] = [
+        np.r_[rng.normal(size=3) * s, 0, 0, 0] for s in (1e-300, 1, 1e3, 1e30)
+    ]
     out["tiny_rotation_large_translation"] = [
         np.r_[rng.normal(size=3) * 1e3, t * _unit(rng)] for t in (5e-324, 1e-300, 1e-12, 1e-8, 1e-4)
     ] + [np.r_[1e6, -2e6, 3e5, 1e-9, 0, 0]]
-    out["moderate"] = [np.r_[rng.normal(size=3) * 2, t * _unit(rng)] for t in (0.1, 0.7, 1.5, 2.5, 3.0)]
+    out["moderate"] = [
+        np.r_[rng.normal(size=3) * 2, t * _unit(rng)] for t in (0.1, 0.7, 1.5, 2.5, 3.0)
+    ]
     near = [math.pi - d for d in (1e-12, 1e-8, 1e-4, 1e-2)]
     out["near_pi"] = [np.r_[rng.normal(size=3), t * _unit(rng)] for t in near] + [
         np.r_[1.0, 2.0, 3.0, 0, 0, math.pi - 1e-9]
@@ -50,7 +54,9 @@ def _regimes() -> dict[str, list[np.ndarray]]:
 CASES = [(k, x) for k, v in _regimes().items() for x in v]
 
 
-@pytest.mark.parametrize(("regime", "xi"), CASES, ids=[f"{k}-{i}" for i, (k, _) in enumerate(CASES)])
+@pytest.mark.parametrize(
+    ("regime", "xi"), CASES, ids=[f"{k}-{i}" for i, (k, _) in enumerate(CASES)]
+)
 def test_exp_vs_oracle(regime: str, xi: np.ndarray) -> None:
     g = se3.exp(xi)
     ge = O.exp(xi)
@@ -64,12 +70,16 @@ def test_exp_vs_oracle(regime: str, xi: np.ndarray) -> None:
     assert er <= 4 and ep <= 3, (er, ep)
 
 
-@pytest.mark.parametrize(("regime", "xi"), CASES, ids=[f"{k}-{i}" for i, (k, _) in enumerate(CASES)])
+@pytest.mark.parametrize(
+    ("regime", "xi"), CASES, ids=[f"{k}-{i}" for i, (k, _) in enumerate(CASES)]
+)
 def test_log_vs_oracle(regime: str, xi: np.ndarray) -> None:
     g = se3.exp(xi)
     got = se3.log(g)
     want = O.log(g, got)
-    ew = float(np.max(np.abs(got[3:] - want[3:])) / max(np.max(np.abs(want[3:])), 1e-320)) / EPS[F64]
+    ew = (
+        float(np.max(np.abs(got[3:] - want[3:])) / max(np.max(np.abs(want[3:])), 1e-320)) / EPS[F64]
+    )
     ev = float(np.max(np.abs(got[:3] - want[:3])) / np.max(np.abs(want[:3]))) / EPS[F64]
     if not np.any(want[3:]):
         ew = 0.0
@@ -161,7 +171,9 @@ def test_group_operations_and_adjoint_identity() -> None:
     lhs = se3.exp(np.einsum("nij,nj->ni", ad, eta))
     rhs = g @ se3.exp(eta) @ se3.inverse(g)
     assert np.allclose(lhs, rhs, atol=1e-12)
-    assert np.allclose(se3.hat(np.einsum("nij,nj->ni", ad, eta)), g @ se3.hat(eta) @ se3.inverse(g), atol=1e-13)
+    assert np.allclose(
+        se3.hat(np.einsum("nij,nj->ni", ad, eta)), g @ se3.hat(eta) @ se3.inverse(g), atol=1e-13
+    )
     # Ad of a composition is the product of adjoints.
     assert np.allclose(se3.adjoint(g @ h), ad @ se3.adjoint(h), atol=1e-12)
 
@@ -259,10 +271,10 @@ def test_numpy_semantics(f, tail) -> None:  # type: ignore[no-untyped-def]
     # batch == scalar bitwise
     assert all(np.array_equal(y[i], f(x[i])) for i in range(12))
     # shapes: leading dims and empty batches
-    assert f(x.reshape((3, 4) + tail)).shape == (3, 4) + y.shape[1:]
-    assert f(np.zeros((0,) + tail)).shape == (0,) + y.shape[1:]
+    assert f(x.reshape((3, 4, *tail))).shape == (3, 4, *y.shape[1:])
+    assert f(np.zeros((0, *tail))).shape == (0, *y.shape[1:])
     # layouts: F-order, strided, negative stride bitwise equal
-    xf = np.asfortranarray(x.reshape((3, 4) + tail))
+    xf = np.asfortranarray(x.reshape((3, 4, *tail)))
     assert np.array_equal(f(xf), f(np.ascontiguousarray(xf)))
     big = np.repeat(x, 2, axis=0)[::2]
     assert np.array_equal(f(big), y)

@@ -71,7 +71,10 @@ def test_jacobians_vs_series_oracle(dt: type) -> None:
         for name, f in FUNCS.items():
             got = f(xi)
             assert got.dtype == dt
-            e = float(np.max(np.abs(got - want[name]) / np.maximum(1, np.abs(want[name])))) / EPS[dt]
+            e = (
+                float(np.max(np.abs(got - want[name]) / np.maximum(1, np.abs(want[name]))))
+                / EPS[dt]
+            )
             if kappa[name] * EPS[dt] > 1e-4:
                 assert np.all(np.isfinite(got))
                 continue

@@ -93,12 +93,15 @@ fn broadcast_all(batches: &[&[usize]], fulls: &[&[usize]], names: &[&str]) -> Py
 /// An element failure: the argument to name and the reason.
 pub(crate) type Bad = (&'static str, String);
 
+/// One argument of [`map_n`]: the array, its name, its trailing shape.
+pub(crate) type Arg<'a, 'py, T> = (&'a Bound<'py, PyArrayDyn<T>>, &'static str, &'a [usize]);
+
 /// Applies `f` elementwise over the arrays `args` (each with its name and trailing shape,
 /// broadcast against each other; an element is the concatenation of their `K` values) into a
 /// new array of trailing shape `ot` (`O` values an element).
 pub(crate) fn map_n<'py, T, F, const K: usize, const O: usize>(
     py: Python<'py>,
-    args: &[(&Bound<'py, PyArrayDyn<T>>, &'static str, &[usize])],
+    args: &[Arg<'_, 'py, T>],
     ot: &[usize],
     f: F,
 ) -> PyResult<Bound<'py, PyArrayDyn<T>>>
@@ -730,7 +733,7 @@ unary!(
 /// --------
 /// >>> from expcoords import se3
 /// >>> q, u, h, M = se3.to_screw([0.0, -1.0, 0.0, 0.0, 0.0, 1.0])  # revolute about z through (1,0,0)
-/// >>> q, u, float(h), float(M)
+/// >>> q + 0.0, u, float(h), float(M)
 /// (array([1., 0., 0.]), array([0., 0., 1.]), 0.0, 1.0)
 #[pyfunction]
 #[pyo3(signature = (xi))]

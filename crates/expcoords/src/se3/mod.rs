@@ -14,6 +14,9 @@
 //! Non-finite input gives NaN in the top three rows of that element's matrix (the bottom row
 //! stays (0, 0, 0, 1)), or an all-NaN twist; nothing panics.
 
+// Fixed-size block loops read clearer with indices.
+#![allow(clippy::needless_range_loop)]
+
 mod jacobian;
 mod screw;
 
@@ -347,8 +350,19 @@ mod tests {
     fn revolute_joint_of_mls() {
         // ξ = (−ω × q, ω) with |ω| = 1: exp(ξθ) = [[R, (I − R) q], [0, 1]] (MLS eq. 2.36).
         let (w, q, th) = ([0.0f64, 0.0, 1.0], [1.0f64, 2.0, 0.5], 0.7f64);
-        let v = [w[2] * q[1] - w[1] * q[2], w[0] * q[2] - w[2] * q[0], w[1] * q[0] - w[0] * q[1]];
-        let xi = [v[0] * th, v[1] * th, v[2] * th, w[0] * th, w[1] * th, w[2] * th];
+        let v = [
+            w[2] * q[1] - w[1] * q[2],
+            w[0] * q[2] - w[2] * q[0],
+            w[1] * q[0] - w[0] * q[1],
+        ];
+        let xi = [
+            v[0] * th,
+            v[1] * th,
+            v[2] * th,
+            w[0] * th,
+            w[1] * th,
+            w[2] * th,
+        ];
         let g = exp(&xi);
         let (r, p) = parts(&g);
         for i in 0..3 {
@@ -373,7 +387,10 @@ mod tests {
                 assert!((e[i][j] - want).abs() < 1e-15);
             }
         }
-        assert_eq!(log(&exp(&[1.0f64, 2.0, 3.0, 0.0, 0.0, 0.0])), [1.0, 2.0, 3.0, 0.0, 0.0, 0.0]);
+        assert_eq!(
+            log(&exp(&[1.0f64, 2.0, 3.0, 0.0, 0.0, 0.0])),
+            [1.0, 2.0, 3.0, 0.0, 0.0, 0.0]
+        );
     }
 
     #[test]
