@@ -221,7 +221,6 @@ fn act<'py>(
     })
 }
 
-
 pub fn register(parent: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = parent.py();
     let m = PyModule::new(py, "so2")?;
