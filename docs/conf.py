@@ -68,6 +68,11 @@ def _api_list() -> str:
         out += [f".. autofunction:: expcoords.so3.{n}" + "\n" for n in names if n in so3.__all__]
     missing = sorted(set(so3.__all__) - {n for ns in groups.values() for n in ns})
     assert not missing, missing
+    from expcoords import se2, se3, so2
+
+    for title, mod in (("Rigid motions: se3", se3), ("Planar: so2", so2), ("Planar: se2", se2)):
+        out += [title, "-" * len(title), ""]
+        out += [f".. autofunction:: {mod.__name__}.{n}" + "\n" for n in mod.__all__]
     return "\n".join(out) + "\n"
 
 
