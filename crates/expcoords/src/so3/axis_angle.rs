@@ -1,6 +1,6 @@
 //! Euler's rotation theorem (MLS Thm. 2.6): every rotation turns about a fixed axis.
 
-use super::log::{angle_over_norm, unit_parts};
+use super::log::{angle_over_norm, scaled_unit_parts};
 use super::norm::unit3;
 use super::{Invalid, Mat3, Vec3, exp, quat};
 use crate::Real;
@@ -20,7 +20,9 @@ use crate::Real;
 /// assert_eq!(axis_angle(&exp(&[0.0f64; 3])), ([1.0, 0.0, 0.0], 0.0));
 /// ```
 pub fn axis_angle<T: Real>(r: &Mat3<T>) -> (Vec3<T>, T) {
-    match unit_parts(r) {
+    // Scaled like log's slow path, so that huge finite (non-rotation) entries cannot overflow
+    // Shepperd's sums to ±∞ and a NaN axis (found by fuzzing, see the test below).
+    match scaled_unit_parts(r) {
         None => ([T::NAN; 3], T::NAN),
         Some((_, n, _)) if n == T::ZERO => ([T::ONE, T::ZERO, T::ZERO], T::ZERO),
         Some((v, n, qw)) => {
@@ -67,4 +69,24 @@ pub fn from_axis_angle<T: Real>(axis: &Vec3<T>, angle: T) -> Result<Mat3<T>, Inv
     }
     let (sh, ch) = (angle * T::HALF).sin_cos();
     Ok(quat::matrix(ch, sh * u[0], sh * u[1], sh * u[2]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Fuzz regression: entries near `T::MAX` overflowed Shepperd's sums (NaN axis); the angle
+    /// and axis of a finite matrix are finite, consistent with `log`.
+    #[test]
+    fn huge_finite_entries_give_a_finite_axis() {
+        let m = f64::MAX;
+        let r = [[m, 1e300, 1e-20], [-2.27e-322, 524288.0, 1e300], [1e154, -1.0, -m]];
+        let (u, t) = axis_angle(&r);
+        assert!(u.iter().all(|x| x.is_finite()) && (0.0..=std::f64::consts::PI).contains(&t));
+        let w = super::super::log(&r);
+        assert!(w.iter().all(|x| x.is_finite()));
+        let m = f32::MAX;
+        let (u, t) = axis_angle(&[[m, 0.0, 0.0], [0.0, m, 0.0], [0.0, 0.0, -m]]);
+        assert!(u.iter().all(|x| x.is_finite()) && t.is_finite());
+    }
 }

@@ -15,7 +15,7 @@
 //! TwoSum and the small terms are summed last. The angle is correctly rounded but for a
 //! negligible term (≤ 0.5 ulp + |k|·ulp(lo)); each component then carries one more rounding.
 
-use super::log::unit_parts;
+use super::log::scaled_unit_parts;
 use super::norm::{norm3, unit3};
 use super::{Mat3, Vec3, log};
 use crate::Real;
@@ -118,7 +118,9 @@ impl<T: Real> Family<T> {
     /// The family of logs of `r`: θ, u from Shepperd's quaternion, base = [`log`]; `None` for
     /// non-finite input.
     fn of_rotation(r: &Mat3<T>) -> Option<Self> {
-        let (v, n, qw) = unit_parts(r)?;
+        // Scaled like log's slow path: huge (non-rotation) entries must not overflow to a NaN
+        // axis (found by fuzzing).
+        let (v, n, qw) = scaled_unit_parts(r)?;
         let base = log(r);
         if n == T::ZERO {
             return Some(Self {
@@ -213,6 +215,13 @@ impl<T: Real> Family<T> {
         if !s.is_finite() {
             return [T::NAN; 3];
         }
+        // s carries a rounding error of a few eps·|r|. Once that exceeds the 2π steps (|r| ≳
+        // 2π/eps), s − θ within it means member 0 is as near as any: keep `base` bitwise (the
+        // candidates around k₀ would else pick a member one rounding away from `base`, so that
+        // nearest_equivalent(w, w) ≠ w for |w| ≳ 1e16). Below that scale this cannot change k.
+        if (s - self.theta).abs() <= T::from_f64(8.0) * T::EPS * s.abs().max(self.theta) {
+            return self.base;
+        }
         let k = self.best(s, round((s - self.theta) / hi), false);
         self.member(k)
     }
@@ -303,7 +312,9 @@ pub fn log_near<T: Real>(r: &Mat3<T>, reference: &Vec3<T>) -> Vec3<T> {
 ///
 /// The vector form of [`log_near`], without a round trip through the matrix: the family is
 /// that of w itself (θ = |w| may exceed π). w = 0 uses the spheres 2πm·ref/|ref| as in
-/// [`log_near`]. Non-finite `w` or `reference` gives NaN.
+/// [`log_near`]. Where the rounding of w exceeds the 2π steps (|w| ≳ 2π/eps, and always when
+/// |w| overflows) a member within rounding of w is w itself. Non-finite `w` or `reference`
+/// gives NaN.
 ///
 /// ```
 /// use expcoords::so3::nearest_equivalent;
@@ -313,6 +324,12 @@ pub fn log_near<T: Real>(r: &Mat3<T>, reference: &Vec3<T>) -> Vec3<T> {
 /// assert!((v[1] - (2.0 * std::f64::consts::PI - 3.0)).abs() < 1e-15);
 /// ```
 pub fn nearest_equivalent<T: Real>(w: &Vec3<T>, reference: &Vec3<T>) -> Vec3<T> {
+    let finite = |v: &Vec3<T>| v.iter().all(|x| x.is_finite());
+    if finite(w) && finite(reference) && !norm3(w).is_finite() {
+        // |w| > T::MAX: the 2π steps are far below the rounding of w, which stands for its
+        // whole family (found by fuzzing: this was NaN for finite w).
+        return *w;
+    }
     match Family::of_vector(w) {
         Some(f) => f.nearest(reference),
         None => [T::NAN; 3],
@@ -587,5 +604,31 @@ mod tests {
             &[0.0; 3],
             None
         ));
+    }
+
+    /// Fuzz regressions: for huge |w| the rounding of u·w exceeds the 2π steps, and the
+    /// candidates around k₀ picked a member one rounding away from w; |w| > MAX gave NaN.
+    #[test]
+    fn nearest_equivalent_of_itself_at_huge_norms() {
+        for w in [
+            [-1.5786285861583495e275f64, 1.9103227929888364e267, 0.0],
+            [-1.5786285861583495e275, 1.2519491456131638e272, -7.626226832124062e-181],
+            [3e16, -4e16, 1.0],
+            [0.0, f64::MAX, f64::MAX],
+        ] {
+            assert_eq!(nearest_equivalent(&w, &w), w, "{w:?}");
+        }
+        let w = [0.0f32, f32::MAX, -f32::MAX];
+        assert_eq!(nearest_equivalent(&w, &w), w);
+        let mut seq = [[1e300f64, 2e299, -3e298]; 3];
+        let before = seq;
+        unwrap(&mut seq);
+        assert_eq!(seq, before);
+        // Moderate sizes are unchanged: the guard only acts where 2π is below the rounding.
+        let m = f64::MAX;
+        let r = [[0.5, 5.4e-323, -m], [2.0, 3e-151, 3.14159], [m, 0.1, 1e-4]];
+        assert!(log_branch(&r, i64::MIN).iter().all(|x| x.is_finite()));
+        let v = nearest_equivalent(&[0.0f64, -3.0, 0.0], &[0.0, 3.0, 0.0]);
+        assert!((v[1] - (2.0 * PI - 3.0)).abs() < 1e-15);
     }
 }

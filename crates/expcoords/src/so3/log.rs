@@ -88,16 +88,7 @@ pub(crate) fn fast<T: Real>(r: &Mat3<T>) -> (Vec3<T>, T, T) {
 /// Half turns (the sign rule), non-finite and huge entries: the scalar Shepperd route.
 #[cold]
 pub(crate) fn slow<T: Real>(r: &Mat3<T>) -> Vec3<T> {
-    let big = r.iter().flatten().any(|x| x.abs() > T::BIG);
-    let scaled;
-    let r = if big {
-        // Only non-rotations get here; scale so that no sum can overflow (finite in, finite out).
-        scaled = r.map(|row| row.map(|x| x * T::SCALE_DOWN));
-        &scaled
-    } else {
-        r
-    };
-    match unit_parts(r) {
+    match scaled_unit_parts(r) {
         Some((v, n, qw)) => {
             let f = angle_over_norm(n, qw);
             [f * v[0], f * v[1], f * v[2]]
@@ -117,6 +108,18 @@ pub(crate) fn angle_over_norm<T: Real>(n: T, qw: T) -> T {
         T::TWO / qw * (T::ONE - ratio * ratio / T::from_f64(3.0))
     } else {
         T::TWO * n.atan2(qw) / n
+    }
+}
+
+/// [`unit_parts`] of `r`, first scaled by [`Real::SCALE_DOWN`] when an entry exceeds
+/// [`Real::BIG`] (only non-rotations have such entries) so that no sum in Shepperd's method can
+/// overflow: finite in, finite out. Rotations are not scaled.
+#[inline]
+pub(crate) fn scaled_unit_parts<T: Real>(r: &Mat3<T>) -> Option<(Vec3<T>, T, T)> {
+    if r.iter().flatten().any(|x| x.abs() > T::BIG) {
+        unit_parts(&r.map(|row| row.map(|x| x * T::SCALE_DOWN)))
+    } else {
+        unit_parts(r)
     }
 }
 
