@@ -19,7 +19,8 @@ pub(crate) fn norm4<T: Real>(q: &Quat<T>) -> T {
     let (s, back) = if m > T::BIG {
         (T::SCALE_DOWN, T::SCALE_UP)
     } else if m < T::SMALL {
-        (T::SCALE_UP, T::SCALE_DOWN)
+        // TINY_UP (2^100 for f32), not SCALE_UP (2^70): f32 subnormals must reach normal squares.
+        (T::TINY_UP, T::TINY_DOWN)
     } else {
         (T::ONE, T::ONE)
     };
@@ -35,7 +36,9 @@ pub(crate) fn unit4<T: Real>(q: &Quat<T>) -> Quat<T> {
     let s = if m > T::BIG {
         T::SCALE_DOWN
     } else if m < T::SMALL {
-        T::SCALE_UP
+        // TINY_UP as in norm3: with SCALE_UP (2^70) f32 subnormals squared to 0 and gave NaN
+        // (found by fuzzing: from_quat([0, 7e-45, 8e-45, 8e-45])).
+        T::TINY_UP
     } else {
         T::ONE
     };
@@ -179,7 +182,12 @@ pub fn rotvec_from_quat<T: Real>(q: &Quat<T>) -> Result<Vec3<T>, Invalid<T>> {
     if q.iter().all(|&x| x == T::ZERO) {
         return Err(Invalid::ZeroAxis);
     }
-    let q = canonical_sign(q);
+    let mut q = canonical_sign(q);
+    if q.iter().all(|x| x.abs() < T::SMALL) {
+        // Exact power-of-two rescaling (the result is scale-invariant): for a subnormal q,
+        // θ/|v| would overflow to ∞ (found by fuzzing: [0, 5e-324, 5e-324, 5e-324] gave ∞).
+        q = q.map(|x| x * T::TINY_UP);
+    }
     let v = [q[1], q[2], q[3]];
     let f = angle_over_norm(norm3(&v), q[0]);
     Ok([f * v[0], f * v[1], f * v[2]])
@@ -213,6 +221,21 @@ pub(crate) fn canonical_sign<T: Real>(q: &Quat<T>) -> Quat<T> {
 
 #[cfg(test)]
 mod tests {
+    /// Fuzz regression: subnormal quaternions (any non-zero magnitude is documented) gave ∞.
+    #[test]
+    fn rotvec_from_subnormal_quaternions() {
+        let t = 2.5e-323f64;
+        let w = super::rotvec_from_quat(&[0.0, t, t, t]).unwrap();
+        let pi = std::f64::consts::PI;
+        let e = pi / 3f64.sqrt();
+        assert!(w.iter().all(|&x| (x - e).abs() <= 4.0 * f64::EPSILON), "{w:?}");
+        let w = super::rotvec_from_quat(&[1e-45f32, 0.0, 0.0, 1e-45]).unwrap();
+        assert!((w[2] - std::f32::consts::FRAC_PI_2).abs() <= 2.0 * f32::EPSILON, "{w:?}");
+        let r = super::from_quat(&[0.0f32, 7e-45, 8e-45, 8e-45]).unwrap();
+        assert!(r.iter().flatten().all(|x| x.is_finite()), "{r:?}");
+        assert!(super::norm4(&[0.0f32, 1.4e-45, 0.0, 0.0]) == 1.4e-45);
+    }
+
     use super::super::{exp, log};
     use super::*;
 
