@@ -40,3 +40,34 @@ bench: build
 
 clean:
 	rm -rf $(VENV) target
+
+# --- Hardening (optional, need the nightly toolchain; not part of `make test`) ---
+NIGHTLY     ?= nightly
+HOST_TARGET ?= x86_64-unknown-linux-gnu
+FUZZ_TIME   ?= 120
+FUZZ_TARGETS := core branch jacobian toolkit
+
+.PHONY: sanitize asan tsan fuzz
+
+# AddressSanitizer over the core's whole test suite, ThreadSanitizer over the concurrency test.
+# Separate target dirs so the instrumented builds never mix with the normal one.
+sanitize: asan tsan
+
+asan:
+	RUSTFLAGS="-Zsanitizer=address" RUSTDOCFLAGS="-Zsanitizer=address" \
+	CARGO_TARGET_DIR=target/asan \
+	cargo +$(NIGHTLY) test -p expcoords --target $(HOST_TARGET) --lib --tests
+
+tsan:
+	RUSTFLAGS="-Zsanitizer=thread -Cunsafe-allow-abi-mismatch=sanitizer" \
+	TSAN_OPTIONS="halt_on_error=1" CARGO_TARGET_DIR=target/tsan \
+	cargo +$(NIGHTLY) test -p expcoords --target $(HOST_TARGET) --test threads
+
+# libFuzzer (cargo install cargo-fuzz): FUZZ_TIME seconds per target; new inputs go to
+# target/fuzz-corpus/<target>, the seeds in fuzz/corpus/<target> are only read.
+fuzz:
+	cd fuzz && for t in $(FUZZ_TARGETS); do \
+	  mkdir -p ../target/fuzz-corpus/$$t && \
+	  cargo +$(NIGHTLY) fuzz run $$t ../target/fuzz-corpus/$$t corpus/$$t -- \
+	    -max_total_time=$(FUZZ_TIME) -timeout=5 -max_len=2048 -print_final_stats=1 || exit 1; \
+	done

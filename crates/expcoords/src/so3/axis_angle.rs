@@ -80,7 +80,11 @@ mod tests {
     #[test]
     fn huge_finite_entries_give_a_finite_axis() {
         let m = f64::MAX;
-        let r = [[m, 1e300, 1e-20], [-2.27e-322, 524288.0, 1e300], [1e154, -1.0, -m]];
+        let r = [
+            [m, 1e300, 1e-20],
+            [-2.27e-322, 524288.0, 1e300],
+            [1e154, -1.0, -m],
+        ];
         let (u, t) = axis_angle(&r);
         assert!(u.iter().all(|x| x.is_finite()) && (0.0..=std::f64::consts::PI).contains(&t));
         let w = super::super::log(&r);

@@ -211,16 +211,24 @@ impl<T: Real> Family<T> {
             let a = branch_angle(T::ZERO, m);
             return [a * (r[0] / rn), a * (r[1] / rn), a * (r[2] / rn)];
         }
-        let s = self.u[0] * r[0] + self.u[1] * r[1] + self.u[2] * r[2];
-        if !s.is_finite() {
-            return [T::NAN; 3];
-        }
+        let dot = |c: T| self.u[0] * (r[0] * c) + self.u[1] * (r[1] * c) + self.u[2] * (r[2] * c);
+        let s = dot(T::ONE);
         // s carries a rounding error of a few eps·|r|. Once that exceeds the 2π steps (|r| ≳
         // 2π/eps), s − θ within it means member 0 is as near as any: keep `base` bitwise (the
         // candidates around k₀ would else pick a member one rounding away from `base`, so that
         // nearest_equivalent(w, w) ≠ w for |w| ≳ 1e16). Below that scale this cannot change k.
-        if (s - self.theta).abs() <= T::from_f64(8.0) * T::EPS * s.abs().max(self.theta) {
+        // Near T::MAX the test runs on exactly scaled values (s itself may overflow).
+        let big = self.theta > T::BIG || r.iter().any(|x| x.abs() > T::BIG);
+        let (ss, ts) = if big {
+            (dot(T::SCALE_DOWN), self.theta * T::SCALE_DOWN)
+        } else {
+            (s, self.theta)
+        };
+        if (ss - ts).abs() <= T::from_f64(8.0) * T::EPS * ss.abs().max(ts) {
             return self.base;
+        }
+        if !s.is_finite() {
+            return [T::NAN; 3];
         }
         let k = self.best(s, round((s - self.theta) / hi), false);
         self.member(k)
@@ -612,9 +620,14 @@ mod tests {
     fn nearest_equivalent_of_itself_at_huge_norms() {
         for w in [
             [-1.5786285861583495e275f64, 1.9103227929888364e267, 0.0],
-            [-1.5786285861583495e275, 1.2519491456131638e272, -7.626226832124062e-181],
+            [
+                -1.5786285861583495e275,
+                1.2519491456131638e272,
+                -7.626226832124062e-181,
+            ],
             [3e16, -4e16, 1.0],
             [0.0, f64::MAX, f64::MAX],
+            [9.999999999444974e299, 1.0000000000000003e300, f64::MAX],
         ] {
             assert_eq!(nearest_equivalent(&w, &w), w, "{w:?}");
         }

@@ -228,9 +228,15 @@ mod tests {
         let w = super::rotvec_from_quat(&[0.0, t, t, t]).unwrap();
         let pi = std::f64::consts::PI;
         let e = pi / 3f64.sqrt();
-        assert!(w.iter().all(|&x| (x - e).abs() <= 4.0 * f64::EPSILON), "{w:?}");
+        assert!(
+            w.iter().all(|&x| (x - e).abs() <= 4.0 * f64::EPSILON),
+            "{w:?}"
+        );
         let w = super::rotvec_from_quat(&[1e-45f32, 0.0, 0.0, 1e-45]).unwrap();
-        assert!((w[2] - std::f32::consts::FRAC_PI_2).abs() <= 2.0 * f32::EPSILON, "{w:?}");
+        assert!(
+            (w[2] - std::f32::consts::FRAC_PI_2).abs() <= 2.0 * f32::EPSILON,
+            "{w:?}"
+        );
         let r = super::from_quat(&[0.0f32, 7e-45, 8e-45, 8e-45]).unwrap();
         assert!(r.iter().flatten().all(|x| x.is_finite()), "{r:?}");
         assert!(super::norm4(&[0.0f32, 1.4e-45, 0.0, 0.0]) == 1.4e-45);

@@ -286,7 +286,9 @@ fn eps<T: F>() -> f64 {
 /// A rotation to `k` eps: finite, defect ≤ k eps, |det − 1| ≤ k eps.
 fn is_rot<T: F>(m: &Mat3<T>, k: f64) -> bool {
     let d = so3::diagnostics(m);
-    finite(m) && d.defect.to_f64() <= k * eps::<T>() && (d.det.to_f64() - 1.0).abs() <= k * eps::<T>()
+    finite(m)
+        && d.defect.to_f64() <= k * eps::<T>()
+        && (d.det.to_f64() - 1.0).abs() <= k * eps::<T>()
 }
 fn pi_ok<T: F>(theta: f64) -> bool {
     (0.0..=core::f64::consts::PI * (1.0 + 4.0 * eps::<T>())).contains(&theta)
@@ -298,7 +300,10 @@ fn same_err<T: F>(a: &Result<(), Error<T>>, b: &Result<(), Error<T>>) -> bool {
 fn first_err<T: F, R>(rs: &[Result<R, Invalid<T>>]) -> Result<(), Error<T>> {
     for (index, r) in rs.iter().enumerate() {
         if let Err(reason) = r {
-            return Err(Error::Invalid { index, reason: *reason });
+            return Err(Error::Invalid {
+                index,
+                reason: *reason,
+            });
         }
     }
     Ok(())
@@ -308,7 +313,11 @@ fn first_err<T: F, R>(rs: &[Result<R, Invalid<T>>]) -> Result<(), Error<T>> {
 pub fn run(data: &[u8], f64_case: impl FnOnce(&mut Reader), f32_case: impl FnOnce(&mut Reader)) {
     let flags = data.first().copied().unwrap_or(0);
     let mut r = Reader::new(data.get(1..).unwrap_or(&[]), flags & 2 != 0);
-    if flags & 1 == 0 { f64_case(&mut r) } else { f32_case(&mut r) }
+    if flags & 1 == 0 {
+        f64_case(&mut r)
+    } else {
+        f32_case(&mut r)
+    }
 }
 
 // ---------------------------------------------------------------- core: hat/vee, exp, log, …
@@ -348,7 +357,10 @@ fn core_t<T: F>(rd: &mut Reader) {
                 "vee_checked != vee {m:?}"
             ),
             Err(Invalid::NotSkew { .. }) => {
-                check!(!flat(m).iter().any(|x| x.is_nan()), "vee_checked error on NaN {m:?}")
+                check!(
+                    !flat(m).iter().any(|x| x.is_nan()),
+                    "vee_checked error on NaN {m:?}"
+                )
             }
             Err(e) => panic!("vee_checked {e:?}"),
         }
@@ -356,7 +368,10 @@ fn core_t<T: F>(rd: &mut Reader) {
         let e = so3::exp(w);
         if fw {
             check!(is_rot(&e, 8.0), "exp not a rotation {w:?} -> {e:?}");
-            check!(same(&so3::exp(&neg(w)), &transpose(&e)), "exp(-w) != exp(w)^T {w:?}");
+            check!(
+                same(&so3::exp(&neg(w)), &transpose(&e)),
+                "exp(-w) != exp(w)^T {w:?}"
+            );
         } else {
             check!(all_nan(&e), "exp non-finite not all NaN {w:?}");
         }
@@ -372,22 +387,37 @@ fn core_t<T: F>(rd: &mut Reader) {
             Ok(x) => {
                 check!(same(&x, &l), "log_checked != log {m:?}");
                 if fm {
-                    check!(so3::is_rotation(m, tol), "log_checked accepted a non-rotation {m:?}");
+                    check!(
+                        so3::is_rotation(m, tol),
+                        "log_checked accepted a non-rotation {m:?}"
+                    );
                 }
             }
             Err(Invalid::NotRotation { .. }) => {
-                check!(fm && !so3::is_rotation(m, tol), "log_checked rejected {m:?}");
+                check!(
+                    fm && !so3::is_rotation(m, tol),
+                    "log_checked rejected {m:?}"
+                );
             }
             Err(e) => panic!("log_checked {e:?}"),
         }
         if rot {
-            check!(so3::is_rotation(m, tol), "constructed rotation rejected {m:?}");
-            check!(so3::log_checked(m, tol).is_ok(), "log_checked rejected a rotation {m:?}");
+            check!(
+                so3::is_rotation(m, tol),
+                "constructed rotation rejected {m:?}"
+            );
+            check!(
+                so3::log_checked(m, tol).is_ok(),
+                "log_checked rejected a rotation {m:?}"
+            );
         }
         // axis_angle / from_axis_angle
         let (ax, an) = so3::axis_angle(m);
         if fm {
-            check!(finite(&ax) && pi_ok::<T>(an.to_f64()), "axis_angle {m:?} -> {ax:?} {an:?}");
+            check!(
+                finite(&ax) && pi_ok::<T>(an.to_f64()),
+                "axis_angle {m:?} -> {ax:?} {an:?}"
+            );
         } else {
             check!(all_nan(&ax) && an.is_nan(), "axis_angle non-finite {m:?}");
         }
@@ -395,9 +425,15 @@ fn core_t<T: F>(rd: &mut Reader) {
         let zero_axis = w.iter().all(|x| *x == T::ZERO);
         match so3::from_axis_angle(w, t) {
             Ok(x) => {
-                check!(!zero_axis || !(fw && t.is_finite()), "zero axis accepted {w:?}");
+                check!(
+                    !zero_axis || !(fw && t.is_finite()),
+                    "zero axis accepted {w:?}"
+                );
                 if fw && t.is_finite() {
-                    check!(is_rot(&x, 16.0), "from_axis_angle not a rotation {w:?} {t:?}");
+                    check!(
+                        is_rot(&x, 16.0),
+                        "from_axis_angle not a rotation {w:?} {t:?}"
+                    );
                 } else {
                     check!(all_nan(&x), "from_axis_angle non-finite {w:?} {t:?}");
                 }
@@ -414,56 +450,110 @@ fn core_t<T: F>(rd: &mut Reader) {
         }
         let d = so3::diagnostics(m);
         if !fm {
-            check!(d.defect.is_nan() && d.det.is_nan(), "diagnostics non-finite {m:?}");
+            check!(
+                d.defect.is_nan() && d.det.is_nan(),
+                "diagnostics non-finite {m:?}"
+            );
         }
         let isr = so3::is_rotation(m, tol);
-        check!(isr == (fm && d.det > T::ZERO && d.defect <= tol), "is_rotation {m:?} {d:?}");
+        check!(
+            isr == (fm && d.det > T::ZERO && d.defect <= tol),
+            "is_rotation {m:?} {d:?}"
+        );
     }
     // batch == scalar, bitwise
     let n = ws.len();
     let mut o9 = vec![[[T::ZERO; 3]; 3]; n];
     let mut o3 = vec![[T::ZERO; 3]; n];
     batch::hat(&ws, &mut o9).unwrap();
-    check!(ws.iter().zip(&o9).all(|(w, o)| same(o, &so3::hat(w))), "batch::hat");
+    check!(
+        ws.iter().zip(&o9).all(|(w, o)| same(o, &so3::hat(w))),
+        "batch::hat"
+    );
     batch::exp(&ws, &mut o9).unwrap();
     for (w, o) in ws.iter().zip(&o9) {
-        check!(same(o, &so3::exp(w)), "batch::exp {w:?}: {o:?} vs {:?}", so3::exp(w));
+        check!(
+            same(o, &so3::exp(w)),
+            "batch::exp {w:?}: {o:?} vs {:?}",
+            so3::exp(w)
+        );
     }
     batch::nearest_rotation(&ms, &mut o9).unwrap();
-    check!(ms.iter().zip(&o9).all(|(m, o)| same(o, &so3::nearest_rotation(m))), "batch::nearest_rotation");
+    check!(
+        ms.iter()
+            .zip(&o9)
+            .all(|(m, o)| same(o, &so3::nearest_rotation(m))),
+        "batch::nearest_rotation"
+    );
     batch::vee(&ms, &mut o3, None).unwrap();
-    check!(ms.iter().zip(&o3).all(|(m, o)| same(o, &so3::vee(m))), "batch::vee");
-    let scalar: Vec<_> = ms.iter().map(|m| so3::vee_checked(m, T::SKEW_TOL)).collect();
+    check!(
+        ms.iter().zip(&o3).all(|(m, o)| same(o, &so3::vee(m))),
+        "batch::vee"
+    );
+    let scalar: Vec<_> = ms
+        .iter()
+        .map(|m| so3::vee_checked(m, T::SKEW_TOL))
+        .collect();
     let res = batch::vee(&ms, &mut o3, Some(T::SKEW_TOL));
-    check!(same_err(&res, &first_err(&scalar)), "batch::vee checked error {res:?}");
+    check!(
+        same_err(&res, &first_err(&scalar)),
+        "batch::vee checked error {res:?}"
+    );
     for (o, s) in o3.iter().zip(&scalar).take_while(|(_, s)| s.is_ok()) {
         check!(same(o, s.as_ref().unwrap()), "batch::vee checked value");
     }
     batch::log(&ms, &mut o3, Check::Unchecked).unwrap();
     for (m, o) in ms.iter().zip(&o3) {
-        check!(same(o, &so3::log(m)), "batch::log unchecked {m:?}: {o:?} vs {:?}", so3::log(m));
+        check!(
+            same(o, &so3::log(m)),
+            "batch::log unchecked {m:?}: {o:?} vs {:?}",
+            so3::log(m)
+        );
     }
     batch::log(&ms, &mut o3, Check::Project).unwrap();
     check!(
-        ms.iter().zip(&o3).all(|(m, o)| same(o, &so3::log(&so3::nearest_rotation(m)))),
+        ms.iter()
+            .zip(&o3)
+            .all(|(m, o)| same(o, &so3::log(&so3::nearest_rotation(m)))),
         "batch::log project"
     );
     let scalar: Vec<_> = ms.iter().map(|m| so3::log_checked(m, tol)).collect();
     let res = batch::log(&ms, &mut o3, Check::Raise { tol });
-    check!(same_err(&res, &first_err(&scalar)), "batch::log raise error {res:?} vs {:?}", first_err(&scalar));
-    for (m, (o, s)) in ms.iter().zip(o3.iter().zip(&scalar)).take_while(|(_, (_, s))| s.is_ok()) {
+    check!(
+        same_err(&res, &first_err(&scalar)),
+        "batch::log raise error {res:?} vs {:?}",
+        first_err(&scalar)
+    );
+    for (m, (o, s)) in ms
+        .iter()
+        .zip(o3.iter().zip(&scalar))
+        .take_while(|(_, (_, s))| s.is_ok())
+    {
         check!(same(o, s.as_ref().unwrap()), "batch::log raise value {m:?}");
     }
     let mut oa = vec![([T::ZERO; 3], T::ZERO); n];
     batch::axis_angle(&ms, &mut oa).unwrap();
-    check!(ms.iter().zip(&oa).all(|(m, o)| same(o, &so3::axis_angle(m))), "batch::axis_angle");
+    check!(
+        ms.iter()
+            .zip(&oa)
+            .all(|(m, o)| same(o, &so3::axis_angle(m))),
+        "batch::axis_angle"
+    );
     let mut od = vec![so3::diagnostics(&[[T::ZERO; 3]; 3]); n];
     batch::diagnostics(&ms, &mut od).unwrap();
-    check!(ms.iter().zip(&od).all(|(m, o)| same(o, &so3::diagnostics(m))), "batch::diagnostics");
+    check!(
+        ms.iter()
+            .zip(&od)
+            .all(|(m, o)| same(o, &so3::diagnostics(m))),
+        "batch::diagnostics"
+    );
     // Length mismatch is an error, not a panic.
     if n > 0 {
         check!(batch::exp(&ws[1..], &mut o9).is_err(), "batch::exp length");
-        check!(batch::log(&ms, &mut o3[1..], Check::Unchecked).is_err(), "batch::log length");
+        check!(
+            batch::log(&ms, &mut o3[1..], Check::Unchecked).is_err(),
+            "batch::log length"
+        );
     }
 }
 
@@ -495,7 +585,10 @@ fn branch_t<T: F>(rd: &mut Reader) {
         let (m, w, k) = (&ms[i], &refs[i], ks[i]);
         let (fm, fw) = (finite(m), finite(w));
         let l = so3::log(m);
-        check!(same(&so3::log_branch(m, 0), &l), "log_branch(r, 0) != log {m:?}");
+        check!(
+            same(&so3::log_branch(m, 0), &l),
+            "log_branch(r, 0) != log {m:?}"
+        );
         let lb = so3::log_branch(m, k);
         if fm {
             check!(finite(&lb), "log_branch not finite {m:?} {k}");
@@ -510,22 +603,37 @@ fn branch_t<T: F>(rd: &mut Reader) {
         // Both the reference itself and log(r) as reference give the nearest element.
         // (Only on rotations: for other matrices log and the branch axis may disagree.)
         if rots[i] {
-            check!(same(&so3::log_near(m, &l), &l), "log_near(r, log r) != log r {m:?}");
+            check!(
+                same(&so3::log_near(m, &l), &l),
+                "log_near(r, log r) != log r {m:?}"
+            );
         }
         let ne = so3::nearest_equivalent(w, &l);
         if !(fw && fm) {
             check!(all_nan(&ne), "nearest_equivalent non-finite {w:?}");
         }
         if fw {
-            check!(same(&so3::nearest_equivalent(w, w), w), "nearest_equivalent(w, w) != w {w:?}");
+            check!(
+                same(&so3::nearest_equivalent(w, w), w),
+                "nearest_equivalent(w, w) != w {w:?}"
+            );
         }
         let ab = so3::angle_between(w, &l);
         if fw && fm {
-            check!(pi_ok::<T>(ab.to_f64()), "angle_between out of [0, pi] {w:?} {l:?} {ab:?}");
-            check!(so3::equivalent(w, w, None), "w not equivalent to itself {w:?}");
+            check!(
+                pi_ok::<T>(ab.to_f64()),
+                "angle_between out of [0, pi] {w:?} {l:?} {ab:?}"
+            );
+            check!(
+                so3::equivalent(w, w, None),
+                "w not equivalent to itself {w:?}"
+            );
         } else {
             check!(ab.is_nan(), "angle_between non-finite {w:?} {l:?}");
-            check!(!so3::equivalent(w, &l, None), "equivalent with non-finite {w:?}");
+            check!(
+                !so3::equivalent(w, &l, None),
+                "equivalent with non-finite {w:?}"
+            );
         }
         let _ = so3::equivalent_tol(w, &l);
         let _ = so3::equivalent(w, &l, Some(m[0][0]));
@@ -547,13 +655,22 @@ fn branch_t<T: F>(rd: &mut Reader) {
     let n = ms.len();
     let mut o3 = vec![[T::ZERO; 3]; n];
     batch::log_branch(&ms, &ks, &mut o3).unwrap();
-    check!((0..n).all(|i| same(&o3[i], &so3::log_branch(&ms[i], ks[i]))), "batch::log_branch");
+    check!(
+        (0..n).all(|i| same(&o3[i], &so3::log_branch(&ms[i], ks[i]))),
+        "batch::log_branch"
+    );
     batch::log_near(&ms, &refs, &mut o3).unwrap();
-    check!((0..n).all(|i| same(&o3[i], &so3::log_near(&ms[i], &refs[i]))), "batch::log_near");
+    check!(
+        (0..n).all(|i| same(&o3[i], &so3::log_near(&ms[i], &refs[i]))),
+        "batch::log_near"
+    );
     let logs: Vec<_> = ms.iter().map(so3::log).collect();
     let mut ob = vec![false; n];
     batch::equivalent(&refs, &logs, &mut ob, None).unwrap();
-    check!((0..n).all(|i| ob[i] == so3::equivalent(&refs[i], &logs[i], None)), "batch::equivalent");
+    check!(
+        (0..n).all(|i| ob[i] == so3::equivalent(&refs[i], &logs[i], None)),
+        "batch::equivalent"
+    );
     for lane in 0..4usize {
         let mut b = refs.clone();
         let res = batch::unwrap(&mut b, lane);
@@ -567,7 +684,10 @@ fn branch_t<T: F>(rd: &mut Reader) {
         }
     }
     if n > 0 {
-        check!(batch::log_branch(&ms, &ks[1..], &mut o3).is_err(), "batch::log_branch length");
+        check!(
+            batch::log_branch(&ms, &ks[1..], &mut o3).is_err(),
+            "batch::log_branch length"
+        );
     }
 }
 
@@ -575,7 +695,9 @@ fn branch_t<T: F>(rd: &mut Reader) {
 pub fn same_or_nan<T: F, X: Flat<T>>(a: &X, b: &X) -> bool {
     let (a, b) = (flat(a), flat(b));
     a.len() == b.len()
-        && a.iter().zip(&b).all(|(x, y)| x.bits() == y.bits() || (x.is_nan() && y.is_nan()))
+        && a.iter()
+            .zip(&b)
+            .all(|(x, y)| x.bits() == y.bits() || (x.is_nan() && y.is_nan()))
 }
 
 fn same_vec<T: F, X: Flat<T>>(a: &[X], b: &[X]) -> bool {
@@ -602,16 +724,26 @@ fn jacobian_t<T: F>(rd: &mut Reader) {
         if fw {
             check!(finite(&jl), "left_jacobian not finite {w:?}");
             check!(same(&jr, &transpose(&jl)), "J_r != J_l^T {w:?}");
-            check!(same(&so3::left_jacobian(&neg(w)), &jr), "J_l(-w) != J_r(w) {w:?}");
+            check!(
+                same(&so3::left_jacobian(&neg(w)), &jr),
+                "J_l(-w) != J_r(w) {w:?}"
+            );
             check!(same(&kr, &transpose(&kl)), "J_r^-1 != (J_l^-1)^T {w:?}");
-            check!(flat(&kl).iter().all(|x| !x.is_nan()), "left_jacobian_inv NaN {w:?}");
+            check!(
+                flat(&kl).iter().all(|x| !x.is_nan()),
+                "left_jacobian_inv NaN {w:?}"
+            );
             check!(finite(&d), "exp_derivative not finite {w:?}");
         } else {
             check!(all_nan(&jl) && all_nan(&jr), "jacobian non-finite {w:?}");
             check!(all_nan(&d), "exp_derivative non-finite {w:?}");
         }
         if w.iter().all(|x| *x == T::ZERO) {
-            let id = [[T::ONE, T::ZERO, T::ZERO], [T::ZERO, T::ONE, T::ZERO], [T::ZERO, T::ZERO, T::ONE]];
+            let id = [
+                [T::ONE, T::ZERO, T::ZERO],
+                [T::ZERO, T::ONE, T::ZERO],
+                [T::ZERO, T::ZERO, T::ONE],
+            ];
             check!(flat(&jl) == flat(&id), "J_l(0) != I");
         }
         let apply = [
@@ -621,7 +753,10 @@ fn jacobian_t<T: F>(rd: &mut Reader) {
             so3::right_jacobian_inv_apply(w, v),
         ];
         if !(fw && finite(v)) {
-            check!(apply.iter().all(all_nan), "jacobian apply non-finite {w:?} {v:?}");
+            check!(
+                apply.iter().all(all_nan),
+                "jacobian apply non-finite {w:?} {v:?}"
+            );
         }
     }
     let n = ws.len();
@@ -630,27 +765,62 @@ fn jacobian_t<T: F>(rd: &mut Reader) {
     let mats: [(MF<T>, fn(&Vec3<T>) -> Mat3<T>, &str); 4] = [
         (batch::left_jacobian, so3::left_jacobian, "left_jacobian"),
         (batch::right_jacobian, so3::right_jacobian, "right_jacobian"),
-        (batch::left_jacobian_inv, so3::left_jacobian_inv, "left_jacobian_inv"),
-        (batch::right_jacobian_inv, so3::right_jacobian_inv, "right_jacobian_inv"),
+        (
+            batch::left_jacobian_inv,
+            so3::left_jacobian_inv,
+            "left_jacobian_inv",
+        ),
+        (
+            batch::right_jacobian_inv,
+            so3::right_jacobian_inv,
+            "right_jacobian_inv",
+        ),
     ];
     for (b, s, name) in mats {
         b(&ws, &mut o9).unwrap();
-        check!(ws.iter().zip(&o9).all(|(w, o)| same(o, &s(w))), "batch::{name}");
+        check!(
+            ws.iter().zip(&o9).all(|(w, o)| same(o, &s(w))),
+            "batch::{name}"
+        );
     }
     let mut o27 = vec![[[[T::ZERO; 3]; 3]; 3]; n];
     batch::exp_derivative(&ws, &mut o27).unwrap();
-    check!(ws.iter().zip(&o27).all(|(w, o)| same(o, &so3::exp_derivative(w))), "batch::exp_derivative");
+    check!(
+        ws.iter()
+            .zip(&o27)
+            .all(|(w, o)| same(o, &so3::exp_derivative(w))),
+        "batch::exp_derivative"
+    );
     type AF<T> = fn(&[Vec3<T>], &[Vec3<T>], &mut [Vec3<T>]) -> Result<(), Error<T>>;
     let applies: [(AF<T>, fn(&Vec3<T>, &Vec3<T>) -> Vec3<T>, &str); 4] = [
-        (batch::left_jacobian_apply, so3::left_jacobian_apply, "left_jacobian_apply"),
-        (batch::right_jacobian_apply, so3::right_jacobian_apply, "right_jacobian_apply"),
-        (batch::left_jacobian_inv_apply, so3::left_jacobian_inv_apply, "left_jacobian_inv_apply"),
-        (batch::right_jacobian_inv_apply, so3::right_jacobian_inv_apply, "right_jacobian_inv_apply"),
+        (
+            batch::left_jacobian_apply,
+            so3::left_jacobian_apply,
+            "left_jacobian_apply",
+        ),
+        (
+            batch::right_jacobian_apply,
+            so3::right_jacobian_apply,
+            "right_jacobian_apply",
+        ),
+        (
+            batch::left_jacobian_inv_apply,
+            so3::left_jacobian_inv_apply,
+            "left_jacobian_inv_apply",
+        ),
+        (
+            batch::right_jacobian_inv_apply,
+            so3::right_jacobian_inv_apply,
+            "right_jacobian_inv_apply",
+        ),
     ];
     let mut o3 = vec![[T::ZERO; 3]; n];
     for (b, s, name) in applies {
         b(&ws, &vs, &mut o3).unwrap();
-        check!((0..n).all(|i| same(&o3[i], &s(&ws[i], &vs[i]))), "batch::{name}");
+        check!(
+            (0..n).all(|i| same(&o3[i], &s(&ws[i], &vs[i]))),
+            "batch::{name}"
+        );
         if n > 0 {
             check!(b(&ws, &vs[1..], &mut o3).is_err(), "batch::{name} length");
         }
@@ -665,7 +835,11 @@ pub fn toolkit_family(data: &[u8]) {
 
 fn seq_of(b: u8) -> Option<EulerSeq> {
     let ax = [b'x', b'y', b'z'];
-    let s = [ax[usize::from(b % 3)], ax[usize::from((b / 3) % 3)], ax[usize::from((b / 9) % 3)]];
+    let s = [
+        ax[usize::from(b % 3)],
+        ax[usize::from((b / 3) % 3)],
+        ax[usize::from((b / 9) % 3)],
+    ];
     let mut s = s.to_vec();
     if b & 0x80 != 0 {
         s.make_ascii_uppercase();
@@ -706,7 +880,10 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
             check!(same(&inv, &transpose(x)), "inverse != transpose");
             check!(same(&so3::adjoint(x), x), "adjoint != r");
         } else {
-            check!(all_nan(&inv) && all_nan(&so3::adjoint(x)), "inverse/adjoint non-finite");
+            check!(
+                all_nan(&inv) && all_nan(&so3::adjoint(x)),
+                "inverse/adjoint non-finite"
+            );
         }
         let ac = so3::act(x, v);
         check!(fx && fv || all_nan(&ac), "act non-finite");
@@ -716,7 +893,10 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
         let di = so3::distance(x, y);
         if fx && fy {
             if rx && ry {
-                check!(finite(&mi) && pi_ok::<T>(norm(&mi)), "minus of rotations {mi:?}");
+                check!(
+                    finite(&mi) && pi_ok::<T>(norm(&mi)),
+                    "minus of rotations {mi:?}"
+                );
                 check!(pi_ok::<T>(di.to_f64()), "distance of rotations {di:?}");
             }
         } else {
@@ -730,7 +910,10 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
             check!(same(&s0, x), "slerp(t=0) != r1");
             check!(same(&s1, y), "slerp(t=1) != r2");
         } else {
-            check!(all_nan(&s0) && all_nan(&s1) && all_nan(&st), "slerp non-finite");
+            check!(
+                all_nan(&s0) && all_nan(&s1) && all_nan(&st),
+                "slerp non-finite"
+            );
         }
         if !t.is_finite() {
             check!(all_nan(&st), "slerp non-finite t {t:?}");
@@ -743,7 +926,10 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
             } else if rx {
                 check!(finite(&tq), "to_quat of a rotation not finite {x:?}");
                 let nq = tq.iter().map(|u| u.to_f64().powi(2)).sum::<f64>().sqrt();
-                check!((nq - 1.0).abs() <= 8.0 * eps::<T>(), "to_quat not unit {x:?} {tq:?}");
+                check!(
+                    (nq - 1.0).abs() <= 8.0 * eps::<T>(),
+                    "to_quat not unit {x:?} {tq:?}"
+                );
                 if canonical {
                     check!(tq[0] >= T::ZERO, "canonical to_quat w < 0");
                 }
@@ -753,7 +939,10 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
         match so3::from_quat(q) {
             Ok(r) => {
                 check!(!zero_q, "from_quat accepted zero");
-                check!(if fq { is_rot(&r, 16.0) } else { all_nan(&r) }, "from_quat {q:?} -> {r:?}");
+                check!(
+                    if fq { is_rot(&r, 16.0) } else { all_nan(&r) },
+                    "from_quat {q:?} -> {r:?}"
+                );
             }
             Err(Invalid::ZeroAxis) => check!(zero_q, "from_quat ZeroAxis {q:?}"),
             Err(e) => panic!("from_quat {e:?}"),
@@ -762,7 +951,10 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
             Ok(w) => {
                 check!(!zero_q, "rotvec_from_quat accepted zero");
                 if fq {
-                    check!(finite(&w) && pi_ok::<T>(norm(&w)), "rotvec_from_quat {q:?} -> {w:?}");
+                    check!(
+                        finite(&w) && pi_ok::<T>(norm(&w)),
+                        "rotvec_from_quat {q:?} -> {w:?}"
+                    );
                 } else {
                     check!(all_nan(&w), "rotvec_from_quat non-finite {q:?}");
                 }
@@ -773,13 +965,19 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
         let qv = so3::quat_from_rotvec(v);
         if fv {
             let nq = qv.iter().map(|u| u.to_f64().powi(2)).sum::<f64>().sqrt();
-            check!(finite(&qv) && (nq - 1.0).abs() <= 8.0 * eps::<T>(), "quat_from_rotvec {v:?} -> {qv:?}");
+            check!(
+                finite(&qv) && (nq - 1.0).abs() <= 8.0 * eps::<T>(),
+                "quat_from_rotvec {v:?} -> {qv:?}"
+            );
         } else {
             check!(all_nan(&qv), "quat_from_rotvec non-finite {v:?}");
         }
         // Euler
         let fe = so3::from_euler(seq, v);
-        check!(if fv { is_rot(&fe, 16.0) } else { all_nan(&fe) }, "from_euler {v:?} -> {fe:?}");
+        check!(
+            if fv { is_rot(&fe, 16.0) } else { all_nan(&fe) },
+            "from_euler {v:?} -> {fe:?}"
+        );
         let te = so3::to_euler(x, seq);
         if !fx {
             check!(all_nan(&te), "to_euler non-finite");
@@ -791,15 +989,24 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
         if !fx {
             check!(all_nan(&mrp), "to_mrp non-finite");
         } else if rx {
-            check!(finite(&mrp) && norm(&mrp) <= 1.0 + 4.0 * eps::<T>(), "to_mrp {x:?} -> {mrp:?}");
+            check!(
+                finite(&mrp) && norm(&mrp) <= 1.0 + 4.0 * eps::<T>(),
+                "to_mrp {x:?} -> {mrp:?}"
+            );
         }
         let fm = so3::from_mrp(v);
-        check!(if fv { is_rot(&fm, 16.0) } else { all_nan(&fm) }, "from_mrp {v:?} -> {fm:?}");
+        check!(
+            if fv { is_rot(&fm, 16.0) } else { all_nan(&fm) },
+            "from_mrp {v:?} -> {fm:?}"
+        );
         let g = so3::to_gibbs(x);
         if !fx {
             check!(all_nan(&g), "to_gibbs non-finite");
         } else if rx {
-            check!(flat(&g).iter().all(|u| !u.is_nan()), "to_gibbs NaN {x:?} -> {g:?}");
+            check!(
+                flat(&g).iter().all(|u| !u.is_nan()),
+                "to_gibbs NaN {x:?} -> {g:?}"
+            );
         }
         let fg = so3::from_gibbs(v);
         if v.iter().any(|u| u.is_nan()) {
@@ -820,7 +1027,11 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
         if weights.iter().any(|w| !w.is_finite() || *w < T::ZERO) || a.is_empty() {
             check!(all_nan(&mw), "mean bad weights");
         }
-        let (ml, _) = so3::mean(&a, Some(&weights[..weights.len().saturating_sub(1)]), method);
+        let (ml, _) = so3::mean(
+            &a,
+            Some(&weights[..weights.len().saturating_sub(1)]),
+            method,
+        );
         check!(all_nan(&ml), "mean weights length");
     }
     // batch == scalar
@@ -828,45 +1039,96 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
     let mut o9 = vec![[[T::ZERO; 3]; 3]; n];
     let mut o3 = vec![[T::ZERO; 3]; n];
     batch::compose(&a, &b, &mut o9).unwrap();
-    check!((0..n).all(|i| same(&o9[i], &so3::compose(&a[i], &b[i]))), "batch::compose");
+    check!(
+        (0..n).all(|i| same(&o9[i], &so3::compose(&a[i], &b[i]))),
+        "batch::compose"
+    );
     batch::inverse(&a, &mut o9).unwrap();
-    check!((0..n).all(|i| same(&o9[i], &so3::inverse(&a[i]))), "batch::inverse");
+    check!(
+        (0..n).all(|i| same(&o9[i], &so3::inverse(&a[i]))),
+        "batch::inverse"
+    );
     batch::act(&a, &vs, &mut o3).unwrap();
-    check!((0..n).all(|i| same(&o3[i], &so3::act(&a[i], &vs[i]))), "batch::act");
+    check!(
+        (0..n).all(|i| same(&o3[i], &so3::act(&a[i], &vs[i]))),
+        "batch::act"
+    );
     batch::plus(&a, &vs, &mut o9).unwrap();
-    check!((0..n).all(|i| same(&o9[i], &so3::plus(&a[i], &vs[i]))), "batch::plus");
+    check!(
+        (0..n).all(|i| same(&o9[i], &so3::plus(&a[i], &vs[i]))),
+        "batch::plus"
+    );
     batch::minus(&a, &b, &mut o3).unwrap();
-    check!((0..n).all(|i| same(&o3[i], &so3::minus(&a[i], &b[i]))), "batch::minus");
+    check!(
+        (0..n).all(|i| same(&o3[i], &so3::minus(&a[i], &b[i]))),
+        "batch::minus"
+    );
     let mut o1 = vec![T::ZERO; n];
     batch::distance(&a, &b, &mut o1).unwrap();
-    check!((0..n).all(|i| same(&o1[i], &so3::distance(&a[i], &b[i]))), "batch::distance");
+    check!(
+        (0..n).all(|i| same(&o1[i], &so3::distance(&a[i], &b[i]))),
+        "batch::distance"
+    );
     batch::slerp(&a, &b, &ts, &mut o9).unwrap();
-    check!((0..n).all(|i| same(&o9[i], &so3::slerp(&a[i], &b[i], ts[i]))), "batch::slerp");
+    check!(
+        (0..n).all(|i| same(&o9[i], &so3::slerp(&a[i], &b[i], ts[i]))),
+        "batch::slerp"
+    );
     let mut o4 = vec![[T::ZERO; 4]; n];
     for canonical in [false, true] {
         batch::to_quat(&a, &mut o4, canonical).unwrap();
-        check!((0..n).all(|i| same(&o4[i], &so3::to_quat(&a[i], canonical))), "batch::to_quat");
+        check!(
+            (0..n).all(|i| same(&o4[i], &so3::to_quat(&a[i], canonical))),
+            "batch::to_quat"
+        );
     }
     let scalar: Vec<_> = qs.iter().map(so3::from_quat).collect();
     let res = batch::from_quat(&qs, &mut o9);
-    check!(same_err(&res, &first_err(&scalar)), "batch::from_quat error");
+    check!(
+        same_err(&res, &first_err(&scalar)),
+        "batch::from_quat error"
+    );
     for (o, s) in o9.iter().zip(&scalar).take_while(|(_, s)| s.is_ok()) {
         check!(same(o, s.as_ref().unwrap()), "batch::from_quat value");
     }
     batch::to_euler(&a, seq, &mut o3).unwrap();
-    check!((0..n).all(|i| same(&o3[i], &so3::to_euler(&a[i], seq))), "batch::to_euler");
+    check!(
+        (0..n).all(|i| same(&o3[i], &so3::to_euler(&a[i], seq))),
+        "batch::to_euler"
+    );
     batch::from_euler(seq, &vs, &mut o9).unwrap();
-    check!((0..n).all(|i| same(&o9[i], &so3::from_euler(seq, &vs[i]))), "batch::from_euler");
+    check!(
+        (0..n).all(|i| same(&o9[i], &so3::from_euler(seq, &vs[i]))),
+        "batch::from_euler"
+    );
     batch::to_mrp(&a, &mut o3).unwrap();
-    check!((0..n).all(|i| same(&o3[i], &so3::to_mrp(&a[i]))), "batch::to_mrp");
+    check!(
+        (0..n).all(|i| same(&o3[i], &so3::to_mrp(&a[i]))),
+        "batch::to_mrp"
+    );
     batch::from_mrp(&vs, &mut o9).unwrap();
-    check!((0..n).all(|i| same(&o9[i], &so3::from_mrp(&vs[i]))), "batch::from_mrp");
+    check!(
+        (0..n).all(|i| same(&o9[i], &so3::from_mrp(&vs[i]))),
+        "batch::from_mrp"
+    );
     batch::to_gibbs(&a, &mut o3).unwrap();
-    check!((0..n).all(|i| same(&o3[i], &so3::to_gibbs(&a[i]))), "batch::to_gibbs");
+    check!(
+        (0..n).all(|i| same(&o3[i], &so3::to_gibbs(&a[i]))),
+        "batch::to_gibbs"
+    );
     batch::from_gibbs(&vs, &mut o9).unwrap();
-    check!((0..n).all(|i| same(&o9[i], &so3::from_gibbs(&vs[i]))), "batch::from_gibbs");
+    check!(
+        (0..n).all(|i| same(&o9[i], &so3::from_gibbs(&vs[i]))),
+        "batch::from_gibbs"
+    );
     if n > 0 {
-        check!(batch::slerp(&a, &b, &ts[1..], &mut o9).is_err(), "batch::slerp length");
-        check!(batch::compose(&a, &b[1..], &mut o9).is_err(), "batch::compose length");
+        check!(
+            batch::slerp(&a, &b, &ts[1..], &mut o9).is_err(),
+            "batch::slerp length"
+        );
+        check!(
+            batch::compose(&a, &b[1..], &mut o9).is_err(),
+            "batch::compose length"
+        );
     }
 }
