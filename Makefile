@@ -54,13 +54,13 @@ FUZZ_TARGETS := core branch jacobian toolkit
 sanitize: asan tsan
 
 asan:
-	RUSTFLAGS="-Zsanitizer=address" RUSTDOCFLAGS="-Zsanitizer=address" \
+	RUSTFLAGS="-Zsanitizer=address" \
 	CARGO_TARGET_DIR=target/asan \
 	cargo +$(NIGHTLY) test -p expcoords --target $(HOST_TARGET) --lib --tests
 
 tsan:
 	RUSTFLAGS="-Zsanitizer=thread -Cunsafe-allow-abi-mismatch=sanitizer" \
-	TSAN_OPTIONS="halt_on_error=1" CARGO_TARGET_DIR=target/tsan \
+	TSAN_OPTIONS="halt_on_error=1 suppressions=$(abspath tsan-suppressions.txt)" CARGO_TARGET_DIR=target/tsan \
 	cargo +$(NIGHTLY) test -p expcoords --target $(HOST_TARGET) --test threads
 
 # libFuzzer (cargo install cargo-fuzz): FUZZ_TIME seconds per target; new inputs go to

@@ -8,7 +8,9 @@ mod checks;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 
-const FAMILIES: [(&str, fn(&[u8])); 4] = [
+type Family = (&'static str, fn(&[u8]));
+
+const FAMILIES: [Family; 4] = [
     ("core", checks::core_family),
     ("branch", checks::branch_family),
     ("jacobian", checks::jacobian_family),

@@ -2,6 +2,9 @@
 //! with disjoint output slices) and give bitwise the serial results. Under ThreadSanitizer
 //! (`make sanitize`) this also checks that the kernels share no mutable state — the AVX2
 //! detection of `std::is_x86_feature_detected!` included.
+//!
+//! A plain `main` (`harness = false` in Cargo.toml): libtest's own threads and channels, in a
+//! std that is not rebuilt with TSan, would give false reports unrelated to this code.
 
 use expcoords::so3::{self, Check, Mat3, Vec3, batch};
 use std::thread;
@@ -32,7 +35,6 @@ fn bits<const N: usize>(x: &[[f64; N]]) -> Vec<u64> {
     x.iter().flatten().map(|v| v.to_bits()).collect()
 }
 
-#[test]
 fn batch_kernels_in_parallel_equal_serial() {
     let n = 4099; // not a multiple of the 8 lanes: remainders in every chunk
     let w = inputs(n);
@@ -102,7 +104,6 @@ fn batch_kernels_in_parallel_equal_serial() {
     }));
 }
 
-#[test]
 fn f32_kernels_in_parallel_equal_serial() {
     let w: Vec<Vec3<f32>> = inputs(2051).iter().map(|v| v.map(|x| x as f32)).collect();
     let mut serial = vec![[[0.0f32; 3]; 3]; w.len()];
@@ -120,4 +121,10 @@ fn f32_kernels_in_parallel_equal_serial() {
             .collect::<Vec<_>>()
     };
     assert_eq!(b(&par), b(&serial));
+}
+
+fn main() {
+    batch_kernels_in_parallel_equal_serial();
+    f32_kernels_in_parallel_equal_serial();
+    println!("threads: batch kernels from 2, 4, 7 threads bitwise equal to serial: ok");
 }

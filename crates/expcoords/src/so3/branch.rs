@@ -639,7 +639,7 @@ mod tests {
         assert_eq!(seq, before);
         // Moderate sizes are unchanged: the guard only acts where 2π is below the rounding.
         let m = f64::MAX;
-        let r = [[0.5, 5.4e-323, -m], [2.0, 3e-151, 3.14159], [m, 0.1, 1e-4]];
+        let r = [[0.5, 5.4e-323, -m], [2.0, 3e-151, 3.0], [m, 0.1, 1e-4]];
         assert!(log_branch(&r, i64::MIN).iter().all(|x| x.is_finite()));
         let v = nearest_equivalent(&[0.0f64, -3.0, 0.0], &[0.0, 3.0, 0.0]);
         assert!((v[1] - (2.0 * PI - 3.0)).abs() < 1e-15);

@@ -14,7 +14,7 @@
 //!
 //! Every check panics with a message naming the function; the fuzzer reports the input.
 
-#![allow(dead_code)]
+#![allow(dead_code, clippy::type_complexity, clippy::neg_cmp_op_on_partial_ord)]
 
 use expcoords::Real;
 use expcoords::so3::{self, Check, Error, EulerSeq, Invalid, Mat3, MeanMethod, Quat, Vec3, batch};
@@ -44,7 +44,7 @@ pub trait F: Real + Debug + PartialOrd {
 impl F for f64 {
     const BYTES: usize = 8;
     const MAX: Self = f64::MAX;
-    const TINY: Self = 4.9406564584124654e-324;
+    const TINY: Self = 5e-324;
     const MIN_POS: Self = f64::MIN_POSITIVE;
     fn bits(self) -> u64 {
         self.to_bits()
@@ -323,7 +323,7 @@ pub fn run(data: &[u8], f64_case: impl FnOnce(&mut Reader), f32_case: impl FnOnc
 // ---------------------------------------------------------------- core: hat/vee, exp, log, …
 
 pub fn core_family(data: &[u8]) {
-    run(data, |r| core_t::<f64>(r), |r| core_t::<f32>(r));
+    run(data, core_t::<f64>, core_t::<f32>);
 }
 
 fn core_t<T: F>(rd: &mut Reader) {
@@ -426,7 +426,7 @@ fn core_t<T: F>(rd: &mut Reader) {
         match so3::from_axis_angle(w, t) {
             Ok(x) => {
                 check!(
-                    !zero_axis || !(fw && t.is_finite()),
+                    !(zero_axis && fw && t.is_finite()),
                     "zero axis accepted {w:?}"
                 );
                 if fw && t.is_finite() {
@@ -560,7 +560,7 @@ fn core_t<T: F>(rd: &mut Reader) {
 // ---------------------------------------------------------------- branches
 
 pub fn branch_family(data: &[u8]) {
-    run(data, |r| branch_t::<f64>(r), |r| branch_t::<f32>(r));
+    run(data, branch_t::<f64>, branch_t::<f32>);
 }
 
 fn branch_t<T: F>(rd: &mut Reader) {
@@ -707,7 +707,7 @@ fn same_vec<T: F, X: Flat<T>>(a: &[X], b: &[X]) -> bool {
 // ---------------------------------------------------------------- Jacobians
 
 pub fn jacobian_family(data: &[u8]) {
-    run(data, |r| jacobian_t::<f64>(r), |r| jacobian_t::<f32>(r));
+    run(data, jacobian_t::<f64>, jacobian_t::<f32>);
 }
 
 fn jacobian_t<T: F>(rd: &mut Reader) {
@@ -830,7 +830,7 @@ fn jacobian_t<T: F>(rd: &mut Reader) {
 // ---------------------------------------------------------------- toolkit
 
 pub fn toolkit_family(data: &[u8]) {
-    run(data, |r| toolkit_t::<f64>(r), |r| toolkit_t::<f32>(r));
+    run(data, toolkit_t::<f64>, toolkit_t::<f32>);
 }
 
 fn seq_of(b: u8) -> Option<EulerSeq> {
