@@ -248,7 +248,15 @@ def environment(quick: bool, repeat: int) -> list[str]:
         f"expcoords {expcoords_version()}",
         f"- ns per rotation, best of {repeat} repeats (timeit)"
         + (" — quick run: smaller N, shorter repeats" if quick else ""),
+        f"- for scale, this machine now: numpy `np.sin` of a (3,) array takes "
+        f"{call_floor_ns():.0f} ns per call (single-call figures move with it)",
     ]
+
+
+def call_floor_ns() -> float:
+    """A numpy ufunc call on a tiny array: the machine's per-call speed right now."""
+    x = np.array([0.1, 0.2, 0.3])
+    return best_ns(lambda: np.sin(x), 1, 5, 0.05)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -161,15 +161,9 @@ where
     let cb = spread(&vb, &joined(&shape, bt))?;
     let sa = chunks::<T, I>(ca.as_slice().unwrap_or(&[]));
     let sb = chunks::<T, J>(cb.as_slice().unwrap_or(&[]));
-    let pairs: Vec<([T; I], [T; J])> = sa.iter().copied().zip(sb.iter().copied()).collect();
     let res = new_array::<T>(py, &joined(&shape, ot));
-    drive(
-        py,
-        &pairs,
-        chunks_mut::<T, O>(fresh_slice(&res)),
-        |(x, y)| f(x, y),
-    )
-    .map_err(|(i, (name, e))| invalid(where_str(name, i, &shape), e))?;
+    crate::arrays::drive_pairs(py, sa, sb, chunks_mut::<T, O>(fresh_slice(&res)), f)
+        .map_err(|(i, (name, e))| invalid(where_str(name, i, &shape), e))?;
     Ok(res)
 }
 
