@@ -40,7 +40,7 @@ docs: build
 	$(PY) -m sphinx -b html -W --keep-going -q docs docs/_build/html
 
 bench: build
-	$(PY) benchmarks/bench.py
+	$(PY) benchmarks/bench.py --markdown docs/performance_table.md
 
 # Rust-only single-thread numbers (criterion; its own workspace, never built by `make test`).
 bench-rust:

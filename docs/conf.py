@@ -86,12 +86,20 @@ def _markdown_table_to_rst(md: str) -> str:
         for k, c in enumerate(row):
             text = c.replace("`", "``") or " "  # **NO** stays bold
             out.append(("   * - " if k == 0 else "     - ") + text)
-    notes = [ln for ln in md.splitlines() if ln.strip() and not ln.startswith(("|", "#"))]
+    notes = [
+        ln.replace("|", "\\|").replace("`", "``")
+        for ln in md.splitlines()
+        if ln.strip() and not ln.startswith(("|", "#"))
+    ]
     return "\n".join(out) + "\n\n" + "\n\n".join(notes) + "\n"
 
 
 GENERATED.mkdir(exist_ok=True)
 _write_if_changed(GENERATED / "api_list.rst", _api_list())
+_write_if_changed(
+    GENERATED / "performance_table.rst",
+    _markdown_table_to_rst((HERE / "performance_table.md").read_text(encoding="utf-8")),
+)
 _write_if_changed(
     GENERATED / "accuracy_table.rst",
     _markdown_table_to_rst((HERE / "accuracy_table.md").read_text(encoding="utf-8")),
