@@ -17,6 +17,7 @@
 // Fixed-size block loops read clearer with indices.
 #![allow(clippy::needless_range_loop)]
 
+pub mod batch;
 mod jacobian;
 mod screw;
 
