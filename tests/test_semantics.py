@@ -1,10 +1,12 @@
-"""numpy semantics of expcoords.so3: dtypes, memory layouts, shapes, errors, bad input, out=.
+"""numpy semantics of expcoords.so3, se3, so2 and se2: dtypes, memory layouts, shapes, errors,
+bad input, out=.
 
-Every public function of so3 has a row in CASES (functions with modes, e.g. log's ``check``, get
-one row per mode); ``test_every_public_function_is_in_the_table`` fails as soon as ``so3.__all__``
-grows a function the table does not know, so no function escapes these tests. The few that do
-not fit the table's model (``random``, ``from_scipy``, ``to_scipy``) are listed, with the reason,
-in ``NOT_IN_TABLE`` and have dedicated tests at the end of this file.
+Every public function of every module has a row in CASES (``Case.module``; functions with modes,
+e.g. log's ``check``, get one row per mode); ``test_every_public_function_is_in_the_table`` fails
+as soon as any module's ``__all__`` grows a function the table does not know, so no function
+escapes these tests. The few that do not fit the table's model (so3's ``random``, ``from_scipy``,
+``to_scipy``) are listed, with the reason, in ``NOT_IN_TABLE_BY_MODULE`` and have dedicated tests
+at the end of this file.
 
 Conventions: results are compared *bitwise* (same dtype, shape and bytes) with the result of the
 same call on a C-contiguous, native-endian copy of the same values. All warnings are errors here.
@@ -29,7 +31,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from expcoords import so3
+from expcoords import se2, se3, so2, so3
 
 pytestmark = pytest.mark.filterwarnings("error")
 
@@ -385,6 +387,276 @@ def bool_rotation_groups(rng, batch):
     return bool_rotations(rng, (*batch, SEQ))
 
 
+# SE(3), SO(2), SE(2) -------------------------------------------------------------------------
+
+
+def _homogeneous(R: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """[[R, p], [0, 1]] for R (..., n, n), p (..., n), in R's dtype."""
+    n = R.shape[-1]
+    g = np.zeros((*R.shape[:-2], n + 1, n + 1), dtype=np.result_type(R, p))
+    g[..., :n, :n], g[..., :n, n], g[..., n, n] = R, p, 1
+    return g
+
+
+_P_SPECIALS = np.array([(0.0, 0.0, 0.0), (1.0, -2.0, 3.0), (1e-9, 0.0, -1e-9), (1e8, -1e8, 0.0)])
+
+
+def translations(rng, batch, n=3):
+    return _cycle_fill(_P_SPECIALS[:, :n], 3.0 * rng.normal(size=(8, n)), batch)
+
+
+def twists(rng, batch, dtype=np.float64):
+    """(v, ω): v and ω both from the vector pool (different specials in each half)."""
+    vw = vectors(rng, (*batch, 2), dtype)
+    return np.concatenate([vw[..., 0, :], vw[..., 1, :]], axis=-1)
+
+
+def int_twists(rng, batch, dtype):
+    return (rng.integers(-3, 4, size=(*batch, 6)).astype(dtype),)
+
+
+def bool_twists(rng, batch):
+    return (rng.integers(0, 2, size=(*batch, 6)).astype(bool),)
+
+
+def motions(rng, batch, dtype=np.float64):
+    return _homogeneous(rotations(rng, batch), translations(rng, batch)).astype(dtype)
+
+
+def general_4x4(rng, batch, dtype=np.float64):
+    """Not rigid motions: general 3×3 blocks, and a garbage bottom row every third element."""
+    g = _homogeneous(matrices(rng, batch), translations(rng, batch))
+    odd = (np.arange(math.prod(batch)).reshape(batch) % 3) == 2
+    g[..., 3, :] = np.where(odd[..., None], rng.normal(size=(*batch, 4)), g[..., 3, :])
+    return g.astype(dtype)
+
+
+def int_motions(rng, batch, dtype):
+    R = int_rotations(rng, batch, np.int64)[0]
+    return (_homogeneous(R, rng.integers(-3, 4, size=(*batch, 3))).astype(dtype),)
+
+
+def int_general_4x4(rng, batch, dtype):
+    return (rng.integers(-3, 4, size=(*batch, 4, 4)).astype(dtype),)
+
+
+def bool_motions(rng, batch):
+    return (np.broadcast_to(np.eye(4, dtype=bool), (*batch, 4, 4)).copy(),)
+
+
+def bool_general_4x4(rng, batch):
+    return (rng.integers(0, 2, size=(*batch, 4, 4)).astype(bool),)
+
+
+def motion_pairs(rng, batch, dtype=np.float64):
+    R1, R2 = rotation_pairs(rng, batch)
+    g1 = _homogeneous(R1, translations(rng, batch))
+    g2 = _homogeneous(R2, translations(rng, (*batch, 2))[..., 1, :])
+    return g1.astype(dtype), g2.astype(dtype)
+
+
+def int_motion_pairs(rng, batch, dtype):
+    return int_motions(rng, batch, dtype)[0], int_motions(rng, batch, dtype)[0]
+
+
+def bool_motion_pairs(rng, batch):
+    return bool_motions(rng, batch)[0], bool_motions(rng, batch)[0]
+
+
+def motions_and_points(rng, batch, dtype=np.float64):
+    return motions(rng, batch, dtype), vectors(rng, batch, dtype)
+
+
+def int_motions_and_points(rng, batch, dtype):
+    return int_motions(rng, batch, dtype)[0], int_vectors(rng, batch, dtype)[0]
+
+
+def bool_motions_and_points(rng, batch):
+    return bool_motions(rng, batch)[0], bool_vectors(rng, batch)[0]
+
+
+def interpolate_inputs(rng, batch, dtype=np.float64):
+    g1, g2 = motion_pairs(rng, batch, dtype)
+    t = _cycle_fill(_T_SPECIALS, rng.uniform(-1.0, 2.0, size=8), batch)
+    return g1, g2, t.astype(dtype)
+
+
+def int_interpolate_inputs(rng, batch, dtype):
+    g1, g2 = int_motion_pairs(rng, batch, dtype)
+    return g1, g2, rng.integers(-1, 3, size=batch).astype(dtype)
+
+
+def bool_interpolate_inputs(rng, batch):
+    g1, g2 = bool_motion_pairs(rng, batch)
+    return g1, g2, rng.integers(0, 2, size=batch).astype(bool)
+
+
+_PITCH_SPECIALS = np.array([0.0, 0.5, -2.0, np.inf, 1e-9, 1e8, -np.inf])
+
+
+def screws(rng, batch, dtype=np.float64):
+    """(point, axis, pitch, magnitude); pitch ±inf is a pure translation (documented)."""
+    axis, magnitude = axes_and_angles(rng, batch, dtype)
+    point = translations(rng, batch).astype(dtype)
+    pitch = _cycle_fill(_PITCH_SPECIALS, rng.normal(size=8), batch).astype(dtype)
+    return point, axis, pitch, magnitude
+
+
+def int_screws(rng, batch, dtype):
+    axis, magnitude = int_axes_angles(rng, batch, dtype)
+    point = rng.integers(-3, 4, size=(*batch, 3)).astype(dtype)
+    return point, axis, rng.integers(-2, 3, size=batch).astype(dtype), magnitude
+
+
+def bool_screws(rng, batch):
+    axis, magnitude = bool_axes_angles(rng, batch)
+    point = rng.integers(0, 2, size=(*batch, 3)).astype(bool)
+    return point, axis, rng.integers(0, 2, size=batch).astype(bool), magnitude
+
+
+_ANGLE_SPECIALS64 = [0.0, -0.0, 5e-324, 1e-300, 1e-9, 0.5, PI, -PI, 2 * PI - 1e-6, -3.0, 1e8, 1e300]
+_ANGLE_SPECIALS32 = [a for a in _ANGLE_SPECIALS64 if abs(a) < 1e38 and not 0 < abs(a) < 1e-38]
+
+
+def angles(rng, batch, dtype=np.float64):
+    specials = np.array(_ANGLE_SPECIALS32 if dtype == np.float32 else _ANGLE_SPECIALS64)
+    return _cycle_fill(specials, rng.uniform(-7.0, 7.0, size=16), batch).astype(dtype)
+
+
+def int_angles(rng, batch, dtype):
+    return (rng.integers(-6, 7, size=batch).astype(dtype),)
+
+
+def bool_angles(rng, batch):
+    return (rng.integers(0, 2, size=batch).astype(bool),)
+
+
+def _rot2(theta: np.ndarray) -> np.ndarray:
+    c, s = np.cos(theta), np.sin(theta)
+    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
+
+
+_ROT2_EXACT = [np.eye(2), -np.eye(2), np.array([[0.0, -1.0], [1.0, 0.0]])]
+
+
+def rotations2(rng, batch, dtype=np.float64):
+    specials = np.concatenate([np.array(_ROT2_EXACT), _rot2(np.array([1e-9, PI - 1e-9, 2.0]))])
+    return _cycle_fill(specials, _rot2(rng.uniform(-PI, PI, size=8)), batch).astype(dtype)
+
+
+BAD_MATRICES2 = {
+    "reflection": np.diag([-1.0, 1.0]),
+    "zeros": np.zeros((2, 2)),
+    "2I": 2.0 * np.eye(2),
+    "shear": np.array([[1.0, 1.0], [0.0, 1.0]]),
+}
+
+
+def matrices2(rng, batch, dtype=np.float64):
+    rots = rotations2(rng, (4,))
+    perturbed = rots + 1e-7 * rng.normal(size=rots.shape)
+    specials = np.concatenate([rots[:2], perturbed[2:], np.array(list(BAD_MATRICES2.values()))])
+    return _cycle_fill(specials, rng.normal(size=(8, 2, 2)), batch).astype(dtype)
+
+
+def vectors2(rng, batch, dtype=np.float64):
+    return vectors(rng, batch, dtype)[..., :2].copy()
+
+
+def int_rotations2(rng, batch, dtype):
+    quarter = np.array([_ROT2_EXACT[0], _ROT2_EXACT[2], -_ROT2_EXACT[0], -_ROT2_EXACT[2]])
+    return (quarter[rng.integers(0, 4, size=batch)].astype(dtype),)
+
+
+def int_matrices2(rng, batch, dtype):
+    return (rng.integers(-3, 4, size=(*batch, 2, 2)).astype(dtype),)
+
+
+def int_vectors2(rng, batch, dtype):
+    return (rng.integers(-3, 4, size=(*batch, 2)).astype(dtype),)
+
+
+def bool_rotations2(rng, batch):
+    return (np.broadcast_to(np.eye(2, dtype=bool), (*batch, 2, 2)).copy(),)
+
+
+def bool_matrices2(rng, batch):
+    return (rng.integers(0, 2, size=(*batch, 2, 2)).astype(bool),)
+
+
+def bool_vectors2(rng, batch):
+    return (rng.integers(0, 2, size=(*batch, 2)).astype(bool),)
+
+
+def rotation2_pairs(rng, batch, dtype=np.float64):
+    return rotations2(rng, batch, dtype), rotations2(rng, (*batch, 2), dtype)[..., 1, :, :]
+
+
+def int_rotation2_pairs(rng, batch, dtype):
+    return int_rotations2(rng, batch, dtype)[0], int_rotations2(rng, batch, dtype)[0]
+
+
+def bool_rotation2_pairs(rng, batch):
+    return bool_rotations2(rng, batch)[0], bool_rotations2(rng, batch)[0]
+
+
+def rotations2_and_vectors(rng, batch, dtype=np.float64):
+    return rotations2(rng, batch, dtype), vectors2(rng, batch, dtype)
+
+
+def int_rotations2_and_vectors(rng, batch, dtype):
+    return int_rotations2(rng, batch, dtype)[0], int_vectors2(rng, batch, dtype)[0]
+
+
+def bool_rotations2_and_vectors(rng, batch):
+    return bool_rotations2(rng, batch)[0], bool_vectors2(rng, batch)[0]
+
+
+def motions2(rng, batch, dtype=np.float64):
+    return _homogeneous(rotations2(rng, batch), translations(rng, batch, 2)).astype(dtype)
+
+
+def general_3x3_motions2(rng, batch, dtype=np.float64):
+    """Not planar rigid motions: general 2×2 blocks, a garbage bottom row every third."""
+    g = _homogeneous(matrices2(rng, batch), translations(rng, batch, 2))
+    odd = (np.arange(math.prod(batch)).reshape(batch) % 3) == 2
+    g[..., 2, :] = np.where(odd[..., None], rng.normal(size=(*batch, 3)), g[..., 2, :])
+    return g.astype(dtype)
+
+
+def int_motions2(rng, batch, dtype):
+    R = int_rotations2(rng, batch, np.int64)[0]
+    return (_homogeneous(R, rng.integers(-3, 4, size=(*batch, 2))).astype(dtype),)
+
+
+def bool_motions2(rng, batch):
+    return (np.broadcast_to(np.eye(3, dtype=bool), (*batch, 3, 3)).copy(),)
+
+
+def motion2_pairs(rng, batch, dtype=np.float64):
+    return motions2(rng, batch, dtype), motions2(rng, (*batch, 2), dtype)[..., 1, :, :]
+
+
+def int_motion2_pairs(rng, batch, dtype):
+    return int_motions2(rng, batch, dtype)[0], int_motions2(rng, batch, dtype)[0]
+
+
+def bool_motion2_pairs(rng, batch):
+    return bool_motions2(rng, batch)[0], bool_motions2(rng, batch)[0]
+
+
+def motions2_and_points(rng, batch, dtype=np.float64):
+    return motions2(rng, batch, dtype), vectors2(rng, batch, dtype)
+
+
+def int_motions2_and_points(rng, batch, dtype):
+    return int_motions2(rng, batch, dtype)[0], int_vectors2(rng, batch, dtype)[0]
+
+
+def bool_motions2_and_points(rng, batch):
+    return bool_motions2(rng, batch)[0], bool_vectors2(rng, batch)[0]
+
+
 # ============================================================================================
 # the table
 
@@ -401,15 +673,23 @@ class Case:
     make_bool: Callable[..., tuple[np.ndarray, ...]]
     # what a NaN/Inf element gives: "nan" | "nonfinite" | "false" | "inf-is-limit" (NaN gives
     # NaN, ±Inf a finite value: from_gibbs, where an infinite g is the θ = π limit)
+    # ... | "nan-top" (a homogeneous matrix: NaN in the top rows, the bottom row kept exactly,
+    # as documented for se3/se2 results)
     nonfinite: str
     kwargs: tuple[tuple[str, Any], ...] = ()
     svd: bool = False  # may reach an SVD: non-finite checks run in a subprocess
     int_args: tuple[int, ...] = ()  # arguments that are integers (log_branch's k)
     lead: tuple[Any, ...] = ()  # non-array positional arguments before the arrays (seq)
+    module: Any = so3  # the module the function belongs to
+    # arguments where ±Inf is a documented finite limit (from_screw's pitch): NaN gives NaN
+    inf_args: tuple[int, ...] = ()
+    # (argument, core position) pairs the formula does not read: a NaN/Inf there leaves the
+    # element's result bitwise unchanged (a vee's diagonal and bottom row)
+    unread: Callable[[int, tuple[int, ...]], bool] | None = None
 
     @property
     def fn(self) -> Callable[..., Any]:
-        return getattr(so3, self.name)
+        return getattr(self.module, self.name)
 
     def inputs(self, rng, batch, dtype=np.float64) -> tuple[np.ndarray, ...]:
         x = self.make(rng, batch, dtype)
@@ -838,12 +1118,266 @@ CASES += [  # seq comes before the array: passed positionally through `lead`
     )
     for seq, deg in [("ZYX", False), ("xyz", True), ("ZXZ", False), ("yxy", False)]
 ]
+# se3, so2, se2 -------------------------------------------------------------------------------
+X6, G4, V2, M2 = (6,), (4, 4), (2,), (2, 2)
+_TWIST = dict(make=twists, make_int=int_twists, make_bool=bool_twists)
+_G = dict(make=motions, make_int=int_motions, make_bool=bool_motions)
+_G_ANY = dict(make=general_4x4, make_int=int_general_4x4, make_bool=bool_general_4x4)
+_TWO_G = dict(make=motion_pairs, make_int=int_motion_pairs, make_bool=bool_motion_pairs)
+_G_PT = dict(
+    make=motions_and_points, make_int=int_motions_and_points, make_bool=bool_motions_and_points
+)
+_ANG = dict(make=angles, make_int=int_angles, make_bool=bool_angles)
+_ROT2 = dict(make=rotations2, make_int=int_rotations2, make_bool=bool_rotations2)
+_MAT2 = dict(make=matrices2, make_int=int_matrices2, make_bool=bool_matrices2)
+_TWO_ROT2 = dict(make=rotation2_pairs, make_int=int_rotation2_pairs, make_bool=bool_rotation2_pairs)
+_ROT2_V = dict(
+    make=rotations2_and_vectors,
+    make_int=int_rotations2_and_vectors,
+    make_bool=bool_rotations2_and_vectors,
+)
+_G2 = dict(make=motions2, make_int=int_motions2, make_bool=bool_motions2)
+_G2_ANY = dict(make=general_3x3_motions2, make_int=int_matrices, make_bool=bool_matrices)
+_TWO_G2 = dict(make=motion2_pairs, make_int=int_motion2_pairs, make_bool=bool_motion2_pairs)
+_G2_PT = dict(
+    make=motions2_and_points, make_int=int_motions2_and_points, make_bool=bool_motions2_and_points
+)
+
+
+def _se_vee_unread(n: int) -> Callable[[int, tuple[int, ...]], bool]:
+    return lambda i, pos: pos[0] == pos[1] or pos[0] == n - 1
+
+
+def _so2_vee_unread(i: int, pos: tuple[int, ...]) -> bool:
+    return pos[0] == pos[1]
+
+
+_SE3 = dict(module=se3)
+CASES += [
+    Case("se3.hat", "hat", ("xi",), (X6,), ((G4, "f"),), **_TWIST, nonfinite="nonfinite", **_SE3),
+    Case(
+        "se3.vee",
+        "vee",
+        ("X",),
+        (G4,),
+        ((X6, "f"),),
+        **_G_ANY,
+        nonfinite="nonfinite",
+        unread=_se_vee_unread(4),
+        **_SE3,
+    ),
+    Case("se3.exp", "exp", ("xi",), (X6,), ((G4, "f"),), **_TWIST, nonfinite="nan-top", **_SE3),
+    Case("se3.log", "log", ("g",), (G4,), ((X6, "f"),), **_G, nonfinite="nan", **_SE3),
+    Case(
+        "se3.log[none]",
+        "log",
+        ("g",),
+        (G4,),
+        ((X6, "f"),),
+        **_G_ANY,
+        nonfinite="nan",
+        kwargs=(("check", "none"),),
+        **_SE3,
+    ),
+    Case(
+        "se3.log[project]",
+        "log",
+        ("g",),
+        (G4,),
+        ((X6, "f"),),
+        **_G_ANY,
+        nonfinite="nan",
+        kwargs=(("check", "project"),),
+        svd=True,
+        **_SE3,
+    ),
+    Case(
+        "se3.to_omega_first",
+        "to_omega_first",
+        ("xi",),
+        (X6,),
+        ((X6, "f"),),
+        **_TWIST,
+        nonfinite="nonfinite",
+        **_SE3,
+    ),
+    Case(
+        "se3.from_omega_first",
+        "from_omega_first",
+        ("xi",),
+        (X6,),
+        ((X6, "f"),),
+        **_TWIST,
+        nonfinite="nonfinite",
+        **_SE3,
+    ),
+    Case(
+        "se3.compose",
+        "compose",
+        ("g1", "g2"),
+        (G4, G4),
+        ((G4, "f"),),
+        **_TWO_G,
+        nonfinite="nan-top",
+        **_SE3,
+    ),
+    Case("se3.inverse", "inverse", ("g",), (G4,), ((G4, "f"),), **_G, nonfinite="nan-top", **_SE3),
+    Case("se3.act", "act", ("g", "points"), (G4, V), ((V, "f"),), **_G_PT, nonfinite="nan", **_SE3),
+    Case("se3.adjoint", "adjoint", ("g",), (G4,), (((6, 6), "f"),), **_G, nonfinite="nan", **_SE3),
+    Case(
+        "se3.interpolate",
+        "interpolate",
+        ("g1", "g2", "t"),
+        (G4, G4, A),
+        ((G4, "f"),),
+        interpolate_inputs,
+        int_interpolate_inputs,
+        bool_interpolate_inputs,
+        "nan-top",
+        **_SE3,
+    ),
+    Case(
+        "se3.interpolate[none]",
+        "interpolate",
+        ("g1", "g2", "t"),
+        (G4, G4, A),
+        ((G4, "f"),),
+        interpolate_inputs,
+        int_interpolate_inputs,
+        bool_interpolate_inputs,
+        "nan-top",
+        kwargs=(("check", "none"),),
+        **_SE3,
+    ),
+    Case(
+        "se3.to_screw",
+        "to_screw",
+        ("xi",),
+        (X6,),
+        ((V, "f"), (V, "f"), (A, "f"), (A, "f")),
+        **_TWIST,
+        nonfinite="nan",
+        **_SE3,
+    ),
+    Case(
+        "se3.from_screw",
+        "from_screw",
+        ("point", "axis", "pitch", "magnitude"),
+        (V, V, A, A),
+        ((X6, "f"),),
+        screws,
+        int_screws,
+        bool_screws,
+        "nan",
+        inf_args=(2,),  # pitch = ±inf: a pure translation (documented)
+        **_SE3,
+    ),
+]
+CASES += [
+    Case(f"se3.{name}", name, ("xi",), (X6,), (((6, 6), "f"),), **_TWIST, nonfinite="nan", **_SE3)
+    for name in ("left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv")
+]
+_SO2 = dict(module=so2)
+CASES += [
+    Case("so2.hat", "hat", ("theta",), (A,), ((M2, "f"),), **_ANG, nonfinite="nonfinite", **_SO2),
+    Case(
+        "so2.vee",
+        "vee",
+        ("S",),
+        (M2,),
+        ((A, "f"),),
+        **_MAT2,
+        nonfinite="nonfinite",
+        unread=_so2_vee_unread,
+        **_SO2,
+    ),
+    Case("so2.exp", "exp", ("theta",), (A,), ((M2, "f"),), **_ANG, nonfinite="nan", **_SO2),
+    Case("so2.log", "log", ("R",), (M2,), ((A, "f"),), **_ROT2, nonfinite="nan", **_SO2),
+    *[
+        Case(
+            f"so2.log[{mode}]",
+            "log",
+            ("R",),
+            (M2,),
+            ((A, "f"),),
+            **_MAT2,
+            nonfinite="nan",
+            kwargs=(("check", mode),),
+            **_SO2,
+        )
+        for mode in ("none", "project")
+    ],
+    Case(
+        "so2.compose",
+        "compose",
+        ("R1", "R2"),
+        (M2, M2),
+        ((M2, "f"),),
+        **_TWO_ROT2,
+        nonfinite="nan",
+        **_SO2,
+    ),
+    Case("so2.inverse", "inverse", ("R",), (M2,), ((M2, "f"),), **_ROT2, nonfinite="nan", **_SO2),
+    Case("so2.act", "act", ("R", "x"), (M2, V2), ((V2, "f"),), **_ROT2_V, nonfinite="nan", **_SO2),
+]
+_SE2 = dict(module=se2)
+CASES += [
+    Case("se2.hat", "hat", ("xi",), (V,), ((M, "f"),), **_VEC, nonfinite="nonfinite", **_SE2),
+    Case(
+        "se2.vee",
+        "vee",
+        ("X",),
+        (M,),
+        ((V, "f"),),
+        **_G2_ANY,
+        nonfinite="nonfinite",
+        unread=_se_vee_unread(3),
+        **_SE2,
+    ),
+    Case("se2.exp", "exp", ("xi",), (V,), ((M, "f"),), **_VEC, nonfinite="nan-top", **_SE2),
+    Case("se2.log", "log", ("g",), (M,), ((V, "f"),), **_G2, nonfinite="nan", **_SE2),
+    *[
+        Case(
+            f"se2.log[{mode}]",
+            "log",
+            ("g",),
+            (M,),
+            ((V, "f"),),
+            **_G2_ANY,
+            nonfinite="nan",
+            kwargs=(("check", mode),),
+            **_SE2,
+        )
+        for mode in ("none", "project")
+    ],
+    Case(
+        "se2.compose",
+        "compose",
+        ("g1", "g2"),
+        (M, M),
+        ((M, "f"),),
+        **_TWO_G2,
+        nonfinite="nan-top",
+        **_SE2,
+    ),
+    Case("se2.inverse", "inverse", ("g",), (M,), ((M, "f"),), **_G2, nonfinite="nan-top", **_SE2),
+    Case(
+        "se2.act", "act", ("g", "points"), (M, V2), ((V2, "f"),), **_G2_PT, nonfinite="nan", **_SE2
+    ),
+]
 # Public functions outside the table's model (arrays in, arrays out, element by element); each
 # has dedicated numpy-semantics tests below ("functions outside the table").
 NOT_IN_TABLE = {
     "random": "takes a shape, an rng and a dtype, not arrays: see test_random_*",
     "from_scipy": "takes a scipy Rotation object: see test_scipy_*",
     "to_scipy": "returns a scipy Rotation object: see test_scipy_*",
+}
+MODULES = {"so3": so3, "se3": se3, "so2": so2, "se2": se2}
+NOT_IN_TABLE_BY_MODULE: dict[str, dict[str, str]] = {
+    "so3": NOT_IN_TABLE,
+    "se3": {},
+    "so2": {},
+    "se2": {},
 }
 CASE_BY_ID = {c.id: c for c in CASES}
 IN_PROCESS_CASES = [c for c in CASES if not c.svd]
@@ -864,7 +1398,7 @@ cases = pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
 
 def args_of(kind: str) -> list[tuple[Case, int]]:
     """(case, argument index) pairs whose argument has the given core: 'vec' / 'mat' / 'any'."""
-    want = {"vec": [V], "mat": [M], "array": [V, M, Q]}.get(kind)
+    want = {"vec": [V], "mat": [M], "array": [V, M, Q, X6, G4, V2, M2]}.get(kind)
     return [(c, i) for c in CASES for i, core in enumerate(c.cores) if want is None or core in want]
 
 
@@ -940,14 +1474,23 @@ def rng_for(*key: object) -> np.random.Generator:
 
 
 def test_every_public_function_is_in_the_table():
-    public = set(so3.__all__)
-    missing = public - {c.name for c in CASES} - set(NOT_IN_TABLE)
-    assert set(NOT_IN_TABLE) <= public, f"stale exclusions: {set(NOT_IN_TABLE) - public}"
-    assert not set(NOT_IN_TABLE) & {c.name for c in CASES}
-    assert not missing, f"so3.__all__ has functions no semantics test covers: {sorted(missing)}"
-    assert SPEC_FUNCTIONS <= public, f"spec functions not exported: {SPEC_FUNCTIONS - public}"
-    for name in public:
-        assert callable(getattr(so3, name)), name
+    assert {c.module for c in CASES} <= set(MODULES.values()), "a row of an unlisted module"
+    assert set(NOT_IN_TABLE_BY_MODULE) == set(MODULES)
+    assert len(CASE_BY_ID) == len(CASES), "duplicate case ids"
+    for modname, module in MODULES.items():
+        public = set(module.__all__)
+        excluded = set(NOT_IN_TABLE_BY_MODULE[modname])
+        in_table = {c.name for c in CASES if c.module is module}
+        missing = public - in_table - excluded
+        assert excluded <= public, f"stale {modname} exclusions: {excluded - public}"
+        assert not excluded & in_table, f"{modname}: excluded yet in the table"
+        assert not in_table - public, f"{modname}: rows for non-public {in_table - public}"
+        assert not missing, (
+            f"{modname}.__all__ has functions no semantics test covers: {sorted(missing)}"
+        )
+        for name in public:
+            assert callable(getattr(module, name)), f"{modname}.{name}"
+    assert SPEC_FUNCTIONS <= set(so3.__all__), f"spec functions not exported: {SPEC_FUNCTIONS}"
 
 
 def test_argument_names_match_the_spec():
@@ -1204,7 +1747,19 @@ def _expected_core_text(core: tuple[int, ...]) -> str:
 BAD_VEC_SHAPES = [(4,), (2,), (1,), (5, 4), (5, 2), (3, 1), (2, 3, 4), (0,)]
 BAD_MAT_SHAPES = [(3,), (9,), (3, 4), (4, 3), (2, 2), (5, 3), (5, 3, 4), (5, 4, 3), (3, 3, 1)]
 BAD_QUAT_SHAPES = [(3,), (5,), (1,), (5, 3), (4, 1), (2, 4, 3), (0,), (3, 3)]
-BAD_SHAPES = {V: BAD_VEC_SHAPES, M: BAD_MAT_SHAPES, Q: BAD_QUAT_SHAPES}
+BAD_TWIST_SHAPES = [(5,), (7,), (3,), (1,), (4, 5), (6, 1), (2, 6, 3), (0,)]
+BAD_G4_SHAPES = [(4,), (16,), (4, 3), (3, 4), (3, 3), (5, 4), (5, 4, 3), (4, 4, 1)]
+BAD_VEC2_SHAPES = [(3,), (1,), (5, 3), (2, 1), (2, 2, 3), (0,)]
+BAD_MAT2_SHAPES = [(2,), (4,), (2, 3), (3, 2), (3, 3), (5, 2), (5, 2, 3), (2, 2, 1)]
+BAD_SHAPES = {
+    V: BAD_VEC_SHAPES,
+    M: BAD_MAT_SHAPES,
+    Q: BAD_QUAT_SHAPES,
+    X6: BAD_TWIST_SHAPES,
+    G4: BAD_G4_SHAPES,
+    V2: BAD_VEC2_SHAPES,
+    M2: BAD_MAT2_SHAPES,
+}
 
 
 def _wrong_shape_params():
@@ -1315,10 +1870,25 @@ def assert_names_index(msg: str, idx: tuple[int, ...]) -> None:
 
 
 def _nonfinite_positions(core: tuple[int, ...]) -> list[tuple[int, ...]]:
-    known = {V: [(0,), (2,)], M: [(0, 0), (1, 2), (2, 0)], A: [()]}
+    known = {
+        V: [(0,), (2,)],
+        M: [(0, 0), (1, 2), (2, 0)],
+        A: [()],
+        X6: [(0,), (2,), (3,), (5,)],
+        G4: [(0, 0), (1, 3), (2, 1), (3, 0), (3, 3)],
+        V2: [(0,), (1,)],
+        M2: [(0, 0), (0, 1), (1, 0)],
+    }
     if core in known:
         return known[core]
     return [tuple(0 for _ in core), tuple(n // 2 for n in core), tuple(n - 1 for n in core)]
+
+
+def assert_nan_top(e: np.ndarray, what: str) -> None:
+    """A homogeneous matrix of a non-finite input: NaN top rows, bottom row (0, …, 0, 1)."""
+    n = e.shape[-1]
+    assert np.all(np.isnan(e[:-1])), f"{what}: top rows {e[:-1]}"
+    assert_same(e[-1], np.eye(n, dtype=e.dtype)[-1], f"{what}: bottom row")
 
 
 def check_nonfinite_isolation(case_id: str) -> int:
@@ -1338,17 +1908,24 @@ def check_nonfinite_isolation(case_id: str) -> int:
                     args[i][(2, *pos)] = bad
                     got = case(*args)
                     what = f"{case.id}: {case.args[i]}[2][{pos}] = {bad} ({np.dtype(dtype)})"
+                    inf_ok = not np.isnan(bad) and (
+                        case.nonfinite == "inf-is-limit" or i in case.inf_args
+                    )
                     for g, r in zip(got, ref, strict=True):
                         for k in (0, 1, 3):
                             assert_same(np.asarray(g[k]), np.asarray(r[k]), what + f" elem {k}")
                         e = np.asarray(g[2])
-                        if case.nonfinite == "inf-is-limit" and not np.isnan(bad):
+                        if case.unread is not None and case.unread(i, pos):
+                            assert_same(e, np.asarray(r[2]), f"{what}: an unread entry")
+                        elif inf_ok:
                             assert np.all(np.isfinite(e)), f"{what}: got {e}"
                         elif case.nonfinite in ("nan", "inf-is-limit"):
                             assert np.all(np.isnan(e)), f"{what}: got {e}"
+                        elif case.nonfinite == "nan-top":
+                            assert_nan_top(e, what)
                         elif case.nonfinite == "false":
                             assert not e, f"{what}: got {e}"
-                        elif case.name == "vee" and pos[0] == pos[-1]:
+                        elif case.module is so3 and case.name == "vee" and pos[0] == pos[-1]:
                             pass  # a diagonal entry does not enter (S21 − S12)/2: unspecified
                         else:
                             assert not np.all(np.isfinite(e)), f"{what}: finite {e}"
@@ -1359,13 +1936,33 @@ def check_nonfinite_isolation(case_id: str) -> int:
         for g in case(*all_nan):
             if case.nonfinite in ("nan", "inf-is-limit"):
                 assert np.all(np.isnan(g)), f"{case.id}: all-NaN input gave {g}"
+            elif case.nonfinite == "nan-top":
+                for k in range(g.shape[0]):
+                    assert_nan_top(g[k], f"{case.id}: all-NaN input, element {k}")
             elif case.nonfinite == "false":
                 assert not np.any(g)
         n += 1
     return n
 
 
-@pytest.mark.parametrize("case", IN_PROCESS_CASES, ids=lambda c: c.id)
+# Known non-finite-isolation bugs by case id (reason); empty since so2 was fixed.
+NONFINITE_XFAIL: dict[str, str] = {}
+
+
+def _nonfinite_params() -> list[Any]:
+    return [
+        pytest.param(
+            c,
+            id=c.id,
+            marks=[pytest.mark.xfail(strict=True, reason=NONFINITE_XFAIL[c.id])]
+            if c.id in NONFINITE_XFAIL
+            else [],
+        )
+        for c in IN_PROCESS_CASES
+    ]
+
+
+@pytest.mark.parametrize("case", _nonfinite_params())
 def test_nonfinite_element_gives_nan_in_that_element_only(case):
     assert check_nonfinite_isolation(case.id) > 0
 
@@ -1641,19 +2238,20 @@ def test_vee_check():
 # out=
 
 
-def _has_out(name: str) -> bool:
+def _has_out(case: Case) -> bool:
     try:
-        return "out" in inspect.signature(getattr(so3, name)).parameters
+        return "out" in inspect.signature(case.fn).parameters
     except (TypeError, ValueError):
-        return name in ("exp", "log")
+        return case.module is so3 and case.name in ("exp", "log")
 
 
-OUT_CASES = [c for c in CASES if _has_out(c.name)]
+OUT_CASES = [c for c in CASES if _has_out(c)]
 out_cases = pytest.mark.parametrize("case", OUT_CASES, ids=lambda c: c.id)
 
 
 def test_exp_and_log_take_out():
-    assert {"exp", "log"} <= {c.name for c in OUT_CASES}
+    assert {"exp", "log"} <= {c.name for c in OUT_CASES if c.module is so3}
+    assert {"exp", "log"} <= {c.name for c in OUT_CASES if c.module is se3}
 
 
 def _out_shape(case: Case, batch: tuple[int, ...]) -> tuple[int, ...]:
@@ -1978,6 +2576,10 @@ _STRING_OPTION_CALLS: list[tuple[str, Callable[[Any], Any]]] = [
     ("check", lambda c: so3.to_gibbs(np.eye(3), check=c)),
     ("check", lambda c: so3.mean(np.stack([np.eye(3)] * 2), check=c)),
     ("check", lambda c: so3.to_scipy(np.eye(3), check=c)),
+    ("check", lambda c: se3.log(np.eye(4), check=c)),
+    ("check", lambda c: se3.interpolate(np.eye(4), np.eye(4), 0.5, check=c)),
+    ("check", lambda c: so2.log(np.eye(2), check=c)),
+    ("check", lambda c: se2.log(np.eye(3), check=c)),
 ]
 _BAD_STRINGS = {
     "order": ["XYZW", "wxzy", "", "xyz"],
@@ -2016,6 +2618,132 @@ def test_bool_options_reject_non_bools(flag):
         so3.from_euler("ZYX", [0.0, 0.0, 0.0], degrees=None)
 
 
+def test_se3_interpolate_has_no_project_mode():
+    with pytest.raises(ValueError) as info:
+        se3.interpolate(np.eye(4), np.eye(4), 0.5, check="project")
+    assert "`check`" in str(info.value)
+
+
+def test_se3_so2_se2_argument_names_work_as_keywords():
+    rng = rng_for("kw-groups")
+    xi = twists(rng, (3,))
+    g1, g2 = motion_pairs(rng, (3,))
+    pts = vectors(rng, (3,))
+    t = np.array([0.0, 0.3, 1.0])
+    assert_same(se3.hat(xi=xi), se3.hat(xi))
+    assert_same(se3.vee(X=se3.hat(xi)), se3.vee(se3.hat(xi)))
+    assert_same(se3.exp(xi=xi, out=None), se3.exp(xi))
+    assert_same(se3.log(g=g1, check="raise", out=None), se3.log(g1))
+    assert_same(se3.to_omega_first(xi=xi), se3.to_omega_first(xi))
+    assert_same(se3.from_omega_first(xi=xi), se3.from_omega_first(xi))
+    assert_same(se3.compose(g1=g1, g2=g2), se3.compose(g1, g2))
+    assert_same(se3.inverse(g=g1), se3.inverse(g1))
+    assert_same(se3.act(g=g1, points=pts), se3.act(g1, pts))
+    assert_same(se3.adjoint(g=g1), se3.adjoint(g1))
+    for name in ("left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv"):
+        fn = getattr(se3, name)
+        assert_same(fn(xi=xi), fn(xi), name)
+    assert_same_outputs(se3.to_screw(xi=xi), se3.to_screw(xi))
+    q, u, h, m = screws(rng, (3,))
+    assert_same(se3.from_screw(point=q, axis=u, pitch=h, magnitude=m), se3.from_screw(q, u, h, m))
+    assert_same(se3.interpolate(g1=g1, g2=g2, t=t, check="raise"), se3.interpolate(g1, g2, t))
+    th = angles(rng, (3,))
+    R1, R2 = rotation2_pairs(rng, (3,))
+    x = vectors2(rng, (3,))
+    assert_same(so2.hat(theta=th), so2.hat(th))
+    assert_same(so2.vee(S=so2.hat(th)), so2.vee(so2.hat(th)))
+    assert_same(so2.exp(theta=th), so2.exp(th))
+    assert_same(so2.log(R=R1, check="raise"), so2.log(R1))
+    assert_same(so2.compose(R1=R1, R2=R2), so2.compose(R1, R2))
+    assert_same(so2.inverse(R=R1), so2.inverse(R1))
+    assert_same(so2.act(R=R1, x=x), so2.act(R1, x))
+    G1, G2 = motion2_pairs(rng, (3,))
+    assert_same(se2.hat(xi=pts), se2.hat(pts))
+    assert_same(se2.vee(X=se2.hat(pts)), se2.vee(se2.hat(pts)))
+    assert_same(se2.exp(xi=pts), se2.exp(pts))
+    assert_same(se2.log(g=G1, check="raise"), se2.log(G1))
+    assert_same(se2.compose(g1=G1, g2=G2), se2.compose(G1, G2))
+    assert_same(se2.inverse(g=G1), se2.inverse(G1))
+    assert_same(se2.act(g=G1, points=x), se2.act(G1, x))
+
+
+def _with_bad_rotation_block(g: np.ndarray, n: int) -> np.ndarray:
+    g = g.copy()
+    g[..., :n, :n] = np.diag([-1.0] + [1.0] * (n - 1))  # a reflection
+    return g
+
+
+def _with_bad_bottom_row(g: np.ndarray, n: int) -> np.ndarray:
+    g = g.copy()
+    g[..., n, 0] = 1e-3
+    return g
+
+
+_GROUP_LOGS = [
+    ("se3.log", lambda x, **kw: se3.log(x, **kw), motions, 3, "`g`"),
+    ("se2.log", lambda x, **kw: se2.log(x, **kw), motions2, 2, "`g`"),
+    ("so2.log", lambda x, **kw: so2.log(x, **kw), rotations2, 2, "`R`"),
+    (
+        "se3.interpolate:g1",
+        lambda x, **kw: se3.interpolate(x, np.eye(4), 0.5, **kw),
+        motions,
+        3,
+        "`g1`",
+    ),
+    (
+        "se3.interpolate:g2",
+        lambda x, **kw: se3.interpolate(np.eye(4), x, 0.5, **kw),
+        motions,
+        3,
+        "`g2`",
+    ),
+]
+
+
+def _group_log_params() -> list[Any]:
+    return [
+        pytest.param(*row, defect, id=f"{row[0]}-{defect}")
+        for row in _GROUP_LOGS
+        for defect in ("rotation-block", "bottom-row")
+        if not (defect == "bottom-row" and row[0] == "so2.log")  # a 2x2 R has no bottom row
+    ]
+
+
+@pytest.mark.parametrize(("label", "fn", "mk", "n", "arg", "defect"), _group_log_params())
+def test_group_logs_raise_naming_argument_and_first_bad_index(label, fn, mk, n, arg, defect):
+    spoil = _with_bad_rotation_block if defect == "rotation-block" else _with_bad_bottom_row
+    good = mk(rng_for("glog", label), (4,))
+    bad = good.copy()
+    bad[1:3] = spoil(good[1:3], n)
+    with pytest.raises(ValueError) as info:
+        fn(bad)
+    assert arg in str(info.value), str(info.value)
+    assert_names_index(str(info.value), (1,))
+    grid = np.broadcast_to(good[0], (2, 3, *good.shape[1:])).copy()
+    grid[1, 2] = spoil(good[0], n)
+    with pytest.raises(ValueError) as info:
+        fn(grid)
+    assert_names_index(str(info.value), (1, 2))
+    out = fn(bad, check="none")  # unchecked: computes, the good elements unchanged
+    assert_same(np.asarray(out[0]), np.asarray(fn(good[0])))
+    assert_same(np.asarray(out[3]), np.asarray(fn(good[3])))
+    if not label.startswith("se3.interpolate"):
+        assert np.all(np.isfinite(fn(bad, check="project")))
+
+
+def test_from_screw_zero_axis_raises_naming_the_index():
+    axis = np.array([[1.0, 0, 0], [0.0, 0, 0], [0.0, 1, 0]])
+    with pytest.raises(ValueError) as info:
+        se3.from_screw(np.zeros(3), axis, 0.5, 1.0)
+    assert "`axis`" in str(info.value)
+    assert_names_index(str(info.value), (1,))
+    with pytest.raises(ValueError) as info:  # even for infinite pitch and zero magnitude
+        se3.from_screw(np.zeros(3), [0.0, -0.0, 0.0], np.inf, 0.0)
+    assert "`axis`" in str(info.value)
+    with pytest.raises(ValueError, match=r"(?i)broadcast"):
+        se3.from_screw(np.zeros((4, 3)), np.ones((5, 3)), 0.5, 1.0)
+
+
 def test_quaternion_orders_are_a_permutation():
     rng = rng_for("order")
     R, q, w = rotations(rng, (9,)), quats(rng, (9,)), vectors(rng, (9,))
@@ -2040,18 +2768,25 @@ def test_zero_quaternion_raises_naming_the_index():
 
 
 @pytest.mark.parametrize(
-    ("name", "mk"),
+    ("module", "name", "mk"),
     [
-        ("compose", rotation_pairs),
-        ("act", rotations_and_refs),
-        ("plus", rotations_and_refs),
-        ("minus", rotation_pairs),
-        ("distance", rotation_pairs),
+        (so3, "compose", rotation_pairs),
+        (so3, "act", rotations_and_refs),
+        (so3, "plus", rotations_and_refs),
+        (so3, "minus", rotation_pairs),
+        (so3, "distance", rotation_pairs),
+        (se3, "compose", motion_pairs),
+        (se3, "act", motions_and_points),
+        (so2, "compose", rotation2_pairs),
+        (so2, "act", rotations2_and_vectors),
+        (se2, "compose", motion2_pairs),
+        (se2, "act", motions2_and_points),
     ],
+    ids=lambda x: x.__name__.split(".")[-1] if hasattr(x, "__name__") else str(x),
 )
-def test_two_argument_functions_broadcast_and_promote(name, mk):
-    fn = getattr(so3, name)
-    a, b = mk(rng_for("bc2", name), (4,))
+def test_two_argument_functions_broadcast_and_promote(module, name, mk):
+    fn = getattr(module, name)
+    a, b = mk(rng_for("bc2", module.__name__, name), (4,))
     a, b = a[:, None], b[None, :3]
     out = fn(a, b)
     assert np.shape(out)[:2] == (4, 3)
@@ -2081,6 +2816,28 @@ def test_slerp_broadcasts_t_and_keeps_endpoints():
     with pytest.raises(ValueError) as info:
         so3.slerp(R1, R2, np.zeros((4, 3)))  # a (..., 3) t is a batch (4, 3): no broadcast
     assert "broadcast" in str(info.value).lower()
+
+
+def test_se3_interpolate_broadcasts_t_and_keeps_g1():
+    g1, g2 = motion_pairs(rng_for("se3-interp"), (4,))
+    t = np.array([0.0, 0.25, 1.0, 1.5, -0.5])
+    out = se3.interpolate(g1[:, None], g2[:, None], t)
+    assert out.shape == (4, 5, 4, 4)
+    for i, j in np.ndindex(4, 5):
+        assert_same(out[i, j], se3.interpolate(g1[i], g2[i], t[j]), f"[{i}, {j}]")
+    assert_same(se3.interpolate(g1, g2, 0.0), g1)  # documented: t = 0 is g1, exactly
+    assert_same(se3.interpolate(g1, g2, 1), se3.interpolate(g1, g2, 1.0))  # python int t
+    g32 = (g1.astype(np.float32), g2.astype(np.float32))
+    assert se3.interpolate(*g32, 0.5).dtype == np.float32
+    with pytest.raises(ValueError, match=r"(?i)broadcast"):
+        se3.interpolate(g1, g2, np.zeros(3))
+    bad = g1.copy()
+    bad[2, :3, :3] = BAD_MATRICES["shear"]
+    for args, name in (((bad, g2), "`g1`"), ((g1, bad), "`g2`")):
+        with pytest.raises(ValueError) as info:
+            se3.interpolate(*args, 0.5)
+        assert name in str(info.value), str(info.value)
+        assert_names_index(str(info.value), (2,))
 
 
 def test_checking_toolkit_functions_name_argument_and_index():

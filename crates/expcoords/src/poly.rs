@@ -114,11 +114,12 @@ pub(crate) fn sincos<T: Real>(h: T) -> (T, T) {
 /// Branch-free.
 #[inline(always)]
 pub(crate) fn atan2_pos<T: Real>(y: T, x: T) -> T {
-    let one = T::ONE;
     let swap = x < y;
-    let a = if swap { x / y } else { y / x };
+    let (num, den) = if swap { (x, y) } else { (y, x) };
+    let a = num / den;
     let big = T::TAN_PI_8 < a;
-    let b = if big { (a - one) / (a + one) } else { a };
+    // (a − 1)/(a + 1) = (num − den)/(num + den): one division, and no rounding of a in it.
+    let b = if big { (num - den) / (num + den) } else { a };
     let u = b * b;
     let p = b + b * u * horner(u, T::ATAN);
     let psi = if big {

@@ -88,7 +88,8 @@ pub fn log_checked<T: Real>(r: &Mat2<T>, tol: T) -> Result<T, Invalid<T>> {
     Ok(log(r))
 }
 
-/// The composition `a · b` (apply `b` first), a plain 2×2 product.
+/// The composition `a · b` (apply `b` first), a plain 2×2 product. A NaN or ∞ entry in either
+/// input gives an all-NaN result (as in every module: non-finite in, NaN out for that element).
 ///
 /// ```
 /// use expcoords::so2::{compose, exp, log};
@@ -96,6 +97,9 @@ pub fn log_checked<T: Real>(r: &Mat2<T>, tol: T) -> Result<T, Invalid<T>> {
 /// ```
 #[inline]
 pub fn compose<T: Real>(a: &Mat2<T>, b: &Mat2<T>) -> Mat2<T> {
+    if !(finite(a) && finite(b)) {
+        return [[T::NAN; 2]; 2];
+    }
     [
         [
             a[0][0] * b[0][0] + a[0][1] * b[1][0],
@@ -108,7 +112,7 @@ pub fn compose<T: Real>(a: &Mat2<T>, b: &Mat2<T>) -> Mat2<T> {
     ]
 }
 
-/// The inverse rotation, the transpose (exact).
+/// The inverse rotation, the transpose (exact); all-NaN for a non-finite input.
 ///
 /// ```
 /// use expcoords::so2::{exp, inverse};
@@ -116,10 +120,13 @@ pub fn compose<T: Real>(a: &Mat2<T>, b: &Mat2<T>) -> Mat2<T> {
 /// ```
 #[inline]
 pub fn inverse<T: Real>(r: &Mat2<T>) -> Mat2<T> {
+    if !finite(r) {
+        return [[T::NAN; 2]; 2];
+    }
     [[r[0][0], r[1][0]], [r[0][1], r[1][1]]]
 }
 
-/// Rotate a planar vector, `R x`.
+/// Rotate a planar vector, `R x`; NaN for a non-finite input.
 ///
 /// ```
 /// use expcoords::so2::act;
@@ -127,8 +134,15 @@ pub fn inverse<T: Real>(r: &Mat2<T>) -> Mat2<T> {
 /// ```
 #[inline]
 pub fn act<T: Real>(r: &Mat2<T>, x: &[T; 2]) -> [T; 2] {
+    if !(finite(r) && x.iter().all(|c| c.is_finite())) {
+        return [T::NAN; 2];
+    }
     [
         r[0][0] * x[0] + r[0][1] * x[1],
         r[1][0] * x[0] + r[1][1] * x[1],
     ]
+}
+
+fn finite<T: Real>(m: &Mat2<T>) -> bool {
+    m.iter().flatten().all(|c| c.is_finite())
 }
