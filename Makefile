@@ -53,7 +53,7 @@ clean:
 NIGHTLY     ?= nightly
 HOST_TARGET ?= x86_64-unknown-linux-gnu
 FUZZ_TIME   ?= 120
-FUZZ_TARGETS := core branch jacobian toolkit
+FUZZ_TARGETS := core branch jacobian toolkit motion
 
 .PHONY: sanitize asan tsan fuzz
 

@@ -10,11 +10,12 @@ use proptest::test_runner::{Config, RngSeed};
 
 type Family = (&'static str, fn(&[u8]));
 
-const FAMILIES: [Family; 4] = [
+const FAMILIES: [Family; 5] = [
     ("core", checks::core_family),
     ("branch", checks::branch_family),
     ("jacobian", checks::jacobian_family),
     ("toolkit", checks::toolkit_family),
+    ("motion", checks::motion_family),
 ];
 
 /// Every file of the seed corpus (and of any corpus the fuzzer grew there) passes.
@@ -57,6 +58,9 @@ proptest! {
 
     #[test]
     fn core_contracts(data in input()) { checks::core_family(&data); }
+
+    #[test]
+    fn motion_contracts(data in input()) { checks::motion_family(&data); }
 
     #[test]
     fn branch_contracts(data in input()) { checks::branch_family(&data); }

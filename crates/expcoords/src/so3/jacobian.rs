@@ -268,10 +268,24 @@ fn apply<T: Real>(l: T, x: &Vec3<T>, q: T, y: &Vec3<T>, v: &Vec3<T>) -> Vec3<T> 
     let a = cross(&[l * x[0], l * x[1], l * x[2]], v);
     let yv = cross(y, v);
     let b = cross(y, &yv);
-    [
+    let out = [
         v[0] + a[0] + times(q, b[0]),
         v[1] + a[1] + times(q, b[1]),
         v[2] + a[2] + times(q, b[2]),
+    ];
+    if out.iter().all(|c| c.is_finite()) || !v.iter().chain(y).all(|c| c.is_finite()) {
+        return out;
+    }
+    // y×(y×v) overflowed (|y|²|v| > MAX) though the result is bounded by ~|v|: the same
+    // with the unit axis u = y/|y| and the coefficient q·|y|² (order 1).
+    let ny = (y[0] * y[0] + y[1] * y[1] + y[2] * y[2]).sqrt();
+    let u = [y[0] / ny, y[1] / ny, y[2] / ny];
+    let q2 = q * (ny * ny);
+    let b = cross(&u, &cross(&u, v));
+    [
+        v[0] + a[0] + times(q2, b[0]),
+        v[1] + a[1] + times(q2, b[1]),
+        v[2] + a[2] + times(q2, b[2]),
     ]
 }
 
