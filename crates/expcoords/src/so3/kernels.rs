@@ -1,7 +1,7 @@
 //! Vectorised batch kernels with run-time CPU dispatch (internal).
 //!
 //! Each kernel runs the branch-free fast path of `exp.rs`/`log.rs`/`check.rs` in a loop over
-//! blocks of [`LANES`] elements laid out as structure-of-arrays (the loop the compiler turns
+//! blocks of 8 or 16 elements laid out as structure-of-arrays (the loop the compiler turns
 //! into SIMD instructions), then recomputes with the scalar function the few lanes outside the
 //! fast path (tiny, huge, non-finite, half-turn ties). The single-element functions run the
 //! same fast path, so the results are bitwise those of the single-element functions. On x86-64 with AVX2 (detected at run time, so one
@@ -13,11 +13,18 @@
 use super::{Check, Invalid, Mat3, Vec3, check, exp, log};
 use crate::Real;
 
-/// Elements per block: 8 (two AVX2 registers of f64, one of f32).
-const LANES: usize = 8;
+/// Elements per block of the log kernel (measured: 8 for f64, 16 for f32; exp is fastest with 8
+/// for both).
+const fn lanes<T>() -> usize {
+    if core::mem::size_of::<T>() == 4 {
+        16
+    } else {
+        8
+    }
+}
 
 #[inline(always)]
-fn exp_blocks<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) {
+fn exp_blocks<T: Real, const LANES: usize>(w: &[Vec3<T>], out: &mut [Mat3<T>]) {
     let mut wc = w.chunks_exact(LANES);
     let mut oc = out.chunks_exact_mut(LANES);
     for (wi, oi) in (&mut wc).zip(&mut oc) {
@@ -72,7 +79,7 @@ fn log_element<T: Real>(
 }
 
 #[inline(always)]
-fn log_blocks<T: Real>(
+fn log_blocks<T: Real, const LANES: usize>(
     r: &[Mat3<T>],
     out: &mut [Vec3<T>],
     tol: Option<T>,
@@ -128,7 +135,7 @@ fn log_blocks<T: Real>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn exp_avx2<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) {
-    exp_blocks(w, out)
+    exp_blocks::<T, 8>(w, out)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -138,7 +145,11 @@ fn log_avx2<T: Real>(
     out: &mut [Vec3<T>],
     tol: Option<T>,
 ) -> Result<(), (usize, Invalid<T>)> {
-    log_blocks(r, out, tol)
+    if lanes::<T>() == 16 {
+        log_blocks::<T, 16>(r, out, tol)
+    } else {
+        log_blocks::<T, 8>(r, out, tol)
+    }
 }
 
 #[inline]
@@ -160,7 +171,7 @@ pub(crate) fn exp_slice<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) {
         // SAFETY: AVX2 is available on this CPU (checked at run time just above).
         return unsafe { exp_avx2(w, out) };
     }
-    exp_blocks(w, out)
+    exp_blocks::<T, 8>(w, out)
 }
 
 /// `out[i] = log(r[i])` (checked with `tol` when given; unchecked otherwise); the first invalid
@@ -175,7 +186,11 @@ pub(crate) fn log_slice<T: Real>(
         // SAFETY: AVX2 is available on this CPU (checked at run time just above).
         return unsafe { log_avx2(r, out, tol) };
     }
-    log_blocks(r, out, tol)
+    if lanes::<T>() == 16 {
+        log_blocks::<T, 16>(r, out, tol)
+    } else {
+        log_blocks::<T, 8>(r, out, tol)
+    }
 }
 
 /// `log` under a [`Check`] mode, for slices.
