@@ -15,6 +15,7 @@
 use super::{Invalid, Mat4, Mat6, Twist};
 use crate::Real;
 use crate::so3::Vec3;
+use crate::so3::batch::{LengthError, map, map2, same_len};
 
 /// Why a batch call failed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,37 +36,10 @@ pub enum Error<T> {
     },
 }
 
-fn same_len<A, B, T>(a: &[A], b: &[B]) -> Result<(), Error<T>> {
-    if a.len() == b.len() {
-        Ok(())
-    } else {
-        Err(Error::Length {
-            input: a.len(),
-            output: b.len(),
-        })
+impl<T> LengthError for Error<T> {
+    fn length(input: usize, output: usize) -> Self {
+        Error::Length { input, output }
     }
-}
-
-fn map<A, B, T>(inp: &[A], out: &mut [B], f: impl Fn(&A) -> B) -> Result<(), Error<T>> {
-    same_len(inp, out)?;
-    for (o, i) in out.iter_mut().zip(inp) {
-        *o = f(i);
-    }
-    Ok(())
-}
-
-fn map2<A, B, C, T>(
-    a: &[A],
-    b: &[B],
-    out: &mut [C],
-    f: impl Fn(&A, &B) -> C,
-) -> Result<(), Error<T>> {
-    same_len(a, b)?;
-    same_len(a, out)?;
-    for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
-        *o = f(x, y);
-    }
-    Ok(())
 }
 
 /// [`super::exp`] of each twist.

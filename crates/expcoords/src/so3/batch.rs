@@ -15,19 +15,31 @@
 use super::{Check, Error, Invalid, Mat3, Vec3};
 use crate::Real;
 
-fn same_len<A, B, T>(a: &[A], b: &[B]) -> Result<(), Error<T>> {
+/// The length-mismatch variant of a batch error type (so3's and se3's share these helpers).
+pub(crate) trait LengthError {
+    fn length(input: usize, output: usize) -> Self;
+}
+
+impl<T> LengthError for Error<T> {
+    fn length(input: usize, output: usize) -> Self {
+        Error::Length { input, output }
+    }
+}
+
+pub(crate) fn same_len<A, B, E: LengthError>(a: &[A], b: &[B]) -> Result<(), E> {
     if a.len() == b.len() {
         Ok(())
     } else {
-        Err(Error::Length {
-            input: a.len(),
-            output: b.len(),
-        })
+        Err(E::length(a.len(), b.len()))
     }
 }
 
 /// Applies an infallible element function.
-fn map<A, B, T>(inp: &[A], out: &mut [B], f: impl Fn(&A) -> B) -> Result<(), Error<T>> {
+pub(crate) fn map<A, B, E: LengthError>(
+    inp: &[A],
+    out: &mut [B],
+    f: impl Fn(&A) -> B,
+) -> Result<(), E> {
     same_len(inp, out)?;
     for (o, i) in out.iter_mut().zip(inp) {
         *o = f(i);
@@ -177,12 +189,12 @@ pub fn equivalent<T: Real>(
 
 /// Applies an infallible two-argument element function over equal-length slices (else
 /// [`Error::Length`] with `input` the length of `a` and `output` the first that differs).
-fn map2<A, B, C, T>(
+pub(crate) fn map2<A, B, C, E: LengthError>(
     a: &[A],
     b: &[B],
     out: &mut [C],
     f: impl Fn(&A, &B) -> C,
-) -> Result<(), Error<T>> {
+) -> Result<(), E> {
     same_len(a, b)?;
     same_len(a, out)?;
     for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
