@@ -491,6 +491,22 @@ def bool_interpolate_inputs(rng, batch):
     return g1, g2, rng.integers(0, 2, size=batch).astype(bool)
 
 
+def interpolate2_inputs(rng, batch, dtype=np.float64):
+    g1, g2 = motion2_pairs(rng, batch, dtype)
+    t = _cycle_fill(_T_SPECIALS, rng.uniform(-1.0, 2.0, size=8), batch)
+    return g1, g2, t.astype(dtype)
+
+
+def int_interpolate2_inputs(rng, batch, dtype):
+    g1, g2 = int_motion2_pairs(rng, batch, dtype)
+    return g1, g2, rng.integers(-1, 3, size=batch).astype(dtype)
+
+
+def bool_interpolate2_inputs(rng, batch):
+    g1, g2 = bool_motion2_pairs(rng, batch)
+    return g1, g2, rng.integers(0, 2, size=batch).astype(bool)
+
+
 _PITCH_SPECIALS = np.array([0.0, 0.5, -2.0, np.inf, 1e-9, 1e8, -np.inf])
 
 
@@ -1364,6 +1380,27 @@ CASES += [
     Case(
         "se2.act", "act", ("g", "points"), (M, V2), ((V2, "f"),), **_G2_PT, nonfinite="nan", **_SE2
     ),
+    Case("se2.adjoint", "adjoint", ("g",), (M,), ((M, "f"),), **_G2, nonfinite="nan-top", **_SE2),
+    *[
+        Case(
+            f"se2.interpolate{suffix}",
+            "interpolate",
+            ("g1", "g2", "t"),
+            (M, M, A),
+            ((M, "f"),),
+            interpolate2_inputs,
+            int_interpolate2_inputs,
+            bool_interpolate2_inputs,
+            "nan-top",
+            kwargs=kw,
+            **_SE2,
+        )
+        for suffix, kw in (("", ()), ("[none]", (("check", "none"),)))
+    ],
+]
+CASES += [
+    Case(f"se2.{name}", name, ("xi",), (V,), ((M, "f"),), **_VEC, nonfinite="nan", **_SE2)
+    for name in ("left_jacobian", "right_jacobian", "left_jacobian_inv", "right_jacobian_inv")
 ]
 # Public functions outside the table's model (arrays in, arrays out, element by element); each
 # has dedicated numpy-semantics tests below ("functions outside the table").

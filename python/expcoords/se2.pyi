@@ -5,7 +5,21 @@ import numpy.typing as npt
 
 _Floats: TypeAlias = npt.NDArray[np.floating]
 
-__all__ = ["act", "compose", "exp", "hat", "inverse", "log", "vee"]
+__all__ = [
+    "act",
+    "adjoint",
+    "compose",
+    "exp",
+    "hat",
+    "interpolate",
+    "inverse",
+    "left_jacobian",
+    "left_jacobian_inv",
+    "log",
+    "right_jacobian",
+    "right_jacobian_inv",
+    "vee",
+]
 
 def hat(xi: npt.ArrayLike) -> _Floats: ...
 def vee(X: npt.ArrayLike) -> _Floats: ...
@@ -14,3 +28,14 @@ def log(g: npt.ArrayLike, check: Literal["raise", "project", "none"] = "raise") 
 def compose(g1: npt.ArrayLike, g2: npt.ArrayLike) -> _Floats: ...
 def inverse(g: npt.ArrayLike) -> _Floats: ...
 def act(g: npt.ArrayLike, points: npt.ArrayLike) -> _Floats: ...
+def adjoint(g: npt.ArrayLike) -> _Floats: ...
+def left_jacobian(xi: npt.ArrayLike) -> _Floats: ...
+def right_jacobian(xi: npt.ArrayLike) -> _Floats: ...
+def left_jacobian_inv(xi: npt.ArrayLike) -> _Floats: ...
+def right_jacobian_inv(xi: npt.ArrayLike) -> _Floats: ...
+def interpolate(
+    g1: npt.ArrayLike,
+    g2: npt.ArrayLike,
+    t: npt.ArrayLike,
+    check: Literal["raise", "none"] = "raise",
+) -> _Floats: ...

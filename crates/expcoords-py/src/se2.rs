@@ -228,6 +228,193 @@ fn act<'py>(
     })
 }
 
+unary!(
+    /// Adjoint matrices of planar motions, ``Ad_g = [[R, (p_y, -p_x)], [0, 0, 1]]``.
+    ///
+    /// For twists (vx, vy, theta): ``exp(Ad_g xi) == g exp(xi) g^-1`` (Solà et al. 2018,
+    /// eq. 159). NaN or Inf gives NaN in the top rows.
+    ///
+    /// Parameters
+    /// ----------
+    /// g : array_like, shape (..., 3, 3)
+    ///
+    /// Returns
+    /// -------
+    /// ndarray, shape (..., 3, 3)
+    ///
+    /// Examples
+    /// --------
+    /// >>> from expcoords import se2
+    /// >>> se2.adjoint(se2.exp([2.0, 3.0, 0.0])) + 0.0
+    /// array([[ 1.,  0.,  3.],
+    ///        [ 0.,  1., -2.],
+    ///        [ 0.,  0.,  1.]])
+    adjoint, g, [3, 3] => [3, 3], 9 => 9, |x| flat(se2::adjoint(&mat(x)))
+);
+
+unary!(
+    /// Left Jacobians of SE(2): ``exp(xi + d) ≈ exp(J_l(xi) d) exp(xi)`` (Solà et al. eq. 164).
+    ///
+    /// ``[[a, -b, c vx + d vy], [b, a, c vy - d vx], [0, 0, 1]]`` with a = sin(θ)/θ,
+    /// b = (1 - cos θ)/θ, c = (θ - sin θ)/θ², d = (1 - cos θ)/θ²: half-angle forms for b and d,
+    /// c by the series of the SO(3) Jacobian's C below θ = 1 (no cancellation anywhere).
+    ///
+    /// Parameters
+    /// ----------
+    /// xi : array_like, shape (..., 3)
+    ///     Planar twists (vx, vy, theta).
+    ///
+    /// Returns
+    /// -------
+    /// ndarray, shape (..., 3, 3)
+    ///
+    /// Examples
+    /// --------
+    /// >>> from expcoords import se2
+    /// >>> se2.left_jacobian([1.0, 2.0, 0.0]) + 0.0
+    /// array([[ 1. ,  0. ,  1. ],
+    ///        [ 0. ,  1. , -0.5],
+    ///        [ 0. ,  0. ,  1. ]])
+    left_jacobian, xi, [3] => [3, 3], 3 => 9, |x| flat(se2::left_jacobian(x))
+);
+
+unary!(
+    /// Right Jacobians of SE(2): ``exp(xi + d) ≈ exp(xi) exp(J_r(xi) d)``, ``J_r(xi) = J_l(-xi)``.
+    ///
+    /// Coefficients as for `left_jacobian` (Solà et al. 2018, eq. 163).
+    ///
+    /// Parameters
+    /// ----------
+    /// xi : array_like, shape (..., 3)
+    ///
+    /// Returns
+    /// -------
+    /// ndarray, shape (..., 3, 3)
+    ///
+    /// Examples
+    /// --------
+    /// >>> from expcoords import se2
+    /// >>> se2.right_jacobian([1.0, 2.0, 0.0]) + 0.0
+    /// array([[ 1. ,  0. , -1. ],
+    ///        [ 0. ,  1. ,  0.5],
+    ///        [ 0. ,  0. ,  1. ]])
+    right_jacobian, xi, [3] => [3, 3], 3 => 9, |x| flat(se2::right_jacobian(x))
+);
+
+unary!(
+    /// Inverses of the left Jacobians of SE(2), ``[[α, h, ·], [-h, α, ·], [0, 0, 1]]``.
+    ///
+    /// h = θ/2, α = h cot h (computed as cos h / (sin h / h)), third column ``-A^-1 u``.
+    /// Genuine poles at θ = 2πk, k ≠ 0 (huge or infinite entries, no exception).
+    ///
+    /// Parameters
+    /// ----------
+    /// xi : array_like, shape (..., 3)
+    ///
+    /// Returns
+    /// -------
+    /// ndarray, shape (..., 3, 3)
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np
+    /// >>> from expcoords import se2
+    /// >>> xi = np.array([0.3, -0.2, 1.1])
+    /// >>> bool(np.allclose(se2.left_jacobian_inv(xi) @ se2.left_jacobian(xi), np.eye(3)))
+    /// True
+    left_jacobian_inv, xi, [3] => [3, 3], 3 => 9, |x| flat(se2::left_jacobian_inv(x))
+);
+
+unary!(
+    /// Inverses of the right Jacobians of SE(2) (poles as for `left_jacobian_inv`).
+    ///
+    /// ``J_r(xi)^-1 = J_l(-xi)^-1``.
+    ///
+    /// Parameters
+    /// ----------
+    /// xi : array_like, shape (..., 3)
+    ///
+    /// Returns
+    /// -------
+    /// ndarray, shape (..., 3, 3)
+    ///
+    /// Examples
+    /// --------
+    /// >>> import numpy as np
+    /// >>> from expcoords import se2
+    /// >>> xi = np.array([0.3, -0.2, 1.1])
+    /// >>> bool(np.allclose(se2.right_jacobian_inv(xi) @ se2.right_jacobian(xi), np.eye(3)))
+    /// True
+    right_jacobian_inv, xi, [3] => [3, 3], 3 => 9, |x| flat(se2::right_jacobian_inv(x))
+);
+
+/// Geodesic interpolation of planar motions, ``g1 @ exp(t log(g1^-1 @ g2))``.
+///
+/// g1, g2 and t broadcast against each other; t = 0 gives g1, t = 1 gives g2 to rounding, and
+/// the twist between equally spaced steps is constant.
+///
+/// Parameters
+/// ----------
+/// g1, g2 : array_like, shape (..., 3, 3)
+/// t : array_like, shape (...)
+/// check : {"raise", "none"}, default "raise"
+///     ``"raise"``: ``ValueError`` naming `g1` or `g2` and the first bad index when a rotation
+///     block is not a rotation or a bottom row is not (0, 0, 1).
+///
+/// Returns
+/// -------
+/// ndarray, shape (broadcast batch shape) + (3, 3)
+///
+/// Examples
+/// --------
+/// >>> import numpy as np
+/// >>> from expcoords import se2
+/// >>> a, b = se2.exp([0.0, 0.0, 0.0]), se2.exp([2.0, 0.0, 1.0])
+/// >>> bool(np.allclose(se2.interpolate(a, b, 0.5), se2.exp([1.0, 0.0, 0.5])))
+/// True
+#[pyfunction]
+#[pyo3(signature = (g1, g2, t, check="raise"))]
+fn interpolate<'py>(
+    py: Python<'py>,
+    g1: &Bound<'py, PyAny>,
+    g2: &Bound<'py, PyAny>,
+    t: &Bound<'py, PyAny>,
+    check: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    let raise = match check {
+        "raise" => true,
+        "none" => false,
+        _ => {
+            return Err(PyValueError::new_err(format!(
+                "`check` must be 'raise' or 'none', got {check:?}"
+            )));
+        }
+    };
+    dispatch_many!(&[(g1, "g1"), (g2, "g2"), (t, "t")], |v| {
+        map_n(
+            py,
+            &[
+                (&v[0], "g1", &[3, 3]),
+                (&v[1], "g2", &[3, 3]),
+                (&v[2], "t", &[]),
+            ],
+            &[3, 3],
+            |x: &[_; 19]| {
+                let a: [_; 9] = core::array::from_fn(|i| x[i]);
+                let b: [_; 9] = core::array::from_fn(|i| x[9 + i]);
+                let (a, b) = (mat(&a), mat(&b));
+                if raise {
+                    let tol = crate::se3::rot_tol(x[18]);
+                    se2::log_checked(&a, tol).map_err(|e| ("g1", e.to_string()))?;
+                    se2::log_checked(&b, tol).map_err(|e| ("g2", e.to_string()))?;
+                }
+                Ok(flat(se2::interpolate(&a, &b, x[18])))
+            },
+        )
+        .map(Bound::into_any)
+    })
+}
+
 pub fn register(parent: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = parent.py();
     let m = PyModule::new(py, "se2")?;
@@ -238,6 +425,12 @@ pub fn register(parent: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(compose, &m)?)?;
     m.add_function(wrap_pyfunction!(inverse, &m)?)?;
     m.add_function(wrap_pyfunction!(act, &m)?)?;
+    m.add_function(wrap_pyfunction!(adjoint, &m)?)?;
+    m.add_function(wrap_pyfunction!(left_jacobian, &m)?)?;
+    m.add_function(wrap_pyfunction!(right_jacobian, &m)?)?;
+    m.add_function(wrap_pyfunction!(left_jacobian_inv, &m)?)?;
+    m.add_function(wrap_pyfunction!(right_jacobian_inv, &m)?)?;
+    m.add_function(wrap_pyfunction!(interpolate, &m)?)?;
     parent.add_submodule(&m)?;
     Ok(())
 }

@@ -185,3 +185,187 @@ pub fn act<T: Real>(g: &Mat3<T>, x: &[T; 2]) -> [T; 2] {
     let q = so2::act(&r, x);
     [q[0] + p[0], q[1] + p[1]]
 }
+
+/// The adjoint matrix of a planar motion, `Ad_g = [[R, (p_y, −p_x)ᵀ], [0, 0, 1]]` for twists
+/// (v, θ): `exp(Ad_g ξ) = g exp(ξ) g⁻¹` (Solà et al. 2018, eq. 159). Non-finite input gives NaN
+/// (bottom row exact).
+///
+/// ```
+/// let ad = expcoords::se2::adjoint(&[[1.0f64, 0.0, 2.0], [0.0, 1.0, 3.0], [0.0, 0.0, 1.0]]);
+/// assert_eq!(ad, [[1.0, 0.0, 3.0], [0.0, 1.0, -2.0], [0.0, 0.0, 1.0]]);
+/// ```
+pub fn adjoint<T: Real>(g: &Mat3<T>) -> Mat3<T> {
+    if !finite(g) {
+        return nan();
+    }
+    [
+        [g[0][0], g[0][1], g[1][2]],
+        [g[1][0], g[1][1], -g[0][2]],
+        [T::ZERO, T::ZERO, T::ONE],
+    ]
+}
+
+/// (a, b, c, d) = (sin θ/θ, (1 − cos θ)/θ, (θ − sin θ)/θ², (1 − cos θ)/θ²) without cancellation:
+/// b and d from the half angle, c = θ·C(θ) with the SO(3) Jacobian's series below θ = 1.
+fn coefficients<T: Real>(t: T) -> (T, T, T, T) {
+    let h = t * T::HALF;
+    let (st, _) = t.sin_cos();
+    let (sh, _) = h.sin_cos();
+    let q = sinc(h, sh);
+    (
+        sinc(t, st),
+        sh * q,
+        t * crate::so3::jacobian::c_coefficient(t),
+        T::HALF * q * q,
+    )
+}
+
+fn jacobian<T: Real>(xi: &Twist2<T>, left: bool) -> Mat3<T> {
+    if !xi.iter().all(|x| x.is_finite()) {
+        return [[T::NAN; 3]; 3];
+    }
+    let (a, b, c, d) = coefficients(xi[2]);
+    let (r1, r2) = (xi[0], xi[1]);
+    let (o, l) = (T::ZERO, T::ONE);
+    if left {
+        [[a, -b, c * r1 + d * r2], [b, a, c * r2 - d * r1], [o, o, l]]
+    } else {
+        [[a, b, c * r1 - d * r2], [-b, a, d * r1 + c * r2], [o, o, l]]
+    }
+}
+
+/// The left Jacobian of SE(2): `exp(ξ + δ) ≈ exp(J_l(ξ) δ) exp(ξ)` (Solà et al. 2018, eq. 164):
+/// `[[a, −b, cρ₁ + dρ₂], [b, a, cρ₂ − dρ₁], [0, 0, 1]]` with a = sin θ/θ, b = (1 − cos θ)/θ,
+/// c = (θ − sin θ)/θ², d = (1 − cos θ)/θ², all without cancellation (half-angle forms; c by
+/// the series of the SO(3) Jacobian's C below θ = 1).
+///
+/// ```
+/// use expcoords::se2::left_jacobian;
+/// assert_eq!(left_jacobian(&[1.0f64, 2.0, 0.0]), [[1.0, 0.0, 1.0], [0.0, 1.0, -0.5], [0.0, 0.0, 1.0]]);
+/// ```
+pub fn left_jacobian<T: Real>(xi: &Twist2<T>) -> Mat3<T> {
+    jacobian(xi, true)
+}
+
+/// The right Jacobian of SE(2): `exp(ξ + δ) ≈ exp(ξ) exp(J_r(ξ) δ)` (Solà et al. 2018, eq. 163);
+/// `J_r(ξ) = J_l(−ξ)`.
+///
+/// ```
+/// use expcoords::se2::right_jacobian;
+/// assert_eq!(right_jacobian(&[1.0f64, 2.0, 0.0]), [[1.0, 0.0, -1.0], [0.0, 1.0, 0.5], [0.0, 0.0, 1.0]]);
+/// ```
+pub fn right_jacobian<T: Real>(xi: &Twist2<T>) -> Mat3<T> {
+    jacobian(xi, false)
+}
+
+fn jacobian_inv<T: Real>(xi: &Twist2<T>, left: bool) -> Mat3<T> {
+    let j = jacobian(xi, left);
+    if !xi.iter().all(|x| x.is_finite()) {
+        return j;
+    }
+    // J = [[A, u], [0, 1]] with A = a·I ± b·rot90: A⁻¹ = [[α, ±h], [∓h, α]], h = θ/2,
+    // α = h·cot h = cos h/(sin h/h) (poles at θ = 2πk, k ≠ 0); J⁻¹ = [[A⁻¹, −A⁻¹u], [0, 1]].
+    let h = xi[2] * T::HALF;
+    let (sh, ch) = h.sin_cos();
+    let al = ch / sinc(h, sh);
+    let s = if left { h } else { -h };
+    let ai = [[al, s], [-s, al]];
+    let u = [j[0][2], j[1][2]];
+    let (o, l) = (T::ZERO, T::ONE);
+    [
+        [ai[0][0], ai[0][1], -(ai[0][0] * u[0] + ai[0][1] * u[1])],
+        [ai[1][0], ai[1][1], -(ai[1][0] * u[0] + ai[1][1] * u[1])],
+        [o, o, l],
+    ]
+}
+
+/// The inverse of [`left_jacobian`]: `[[α, h, ·], [−h, α, ·], [0, 0, 1]]`, h = θ/2,
+/// α = h·cot h, third column −A⁻¹u. Genuine poles at θ = 2πk, k ≠ 0 (huge or infinite entries).
+///
+/// ```
+/// use expcoords::se2::{left_jacobian, left_jacobian_inv};
+/// let xi = [0.3f64, -0.2, 1.1];
+/// let (j, k) = (left_jacobian(&xi), left_jacobian_inv(&xi));
+/// let p: f64 = (0..3).map(|m| j[0][m] * k[m][0]).sum();
+/// assert!((p - 1.0).abs() < 1e-15);
+/// ```
+pub fn left_jacobian_inv<T: Real>(xi: &Twist2<T>) -> Mat3<T> {
+    jacobian_inv(xi, true)
+}
+
+/// The inverse of [`right_jacobian`] (poles as for [`left_jacobian_inv`]).
+///
+/// ```
+/// use expcoords::se2::{right_jacobian, right_jacobian_inv};
+/// let xi = [0.3f64, -0.2, 1.1];
+/// let (j, k) = (right_jacobian(&xi), right_jacobian_inv(&xi));
+/// let p: f64 = (0..3).map(|m| j[1][m] * k[m][1]).sum();
+/// assert!((p - 1.0).abs() < 1e-15);
+/// ```
+pub fn right_jacobian_inv<T: Real>(xi: &Twist2<T>) -> Mat3<T> {
+    jacobian_inv(xi, false)
+}
+
+/// Geodesic interpolation `g1 · exp(t · log(g1⁻¹ g2))`: t = 0 gives g1 exactly (up to the
+/// product with exp(0) = I), t = 1 gives g2 to rounding; constant twist between any steps.
+///
+/// ```
+/// use expcoords::se2::{exp, interpolate};
+/// let (a, b) = (exp(&[0.0f64, 0.0, 0.0]), exp(&[2.0, 0.0, 1.0]));
+/// let m = interpolate(&a, &b, 0.5);
+/// let e = exp(&[1.0, 0.0, 0.5]);
+/// assert!((0..3).all(|i| (0..3).all(|j| (m[i][j] - e[i][j]).abs() < 1e-15)));
+/// ```
+pub fn interpolate<T: Real>(g1: &Mat3<T>, g2: &Mat3<T>, t: T) -> Mat3<T> {
+    if !(finite(g1) && finite(g2) && t.is_finite()) {
+        return nan();
+    }
+    let d = log(&compose(&inverse(g1), g2));
+    compose(g1, &exp(&[t * d[0], t * d[1], t * d[2]]))
+}
+
+#[cfg(test)]
+mod jacobian_tests {
+    use super::*;
+
+    #[test]
+    #[allow(clippy::needless_range_loop)]
+    fn jacobians_invert_and_relate() {
+        for xi in [
+            [0.3f64, -0.2, 1.1],
+            [1e3, 2.0, 1e-9],
+            [0.0, 0.0, 0.0],
+            [1.0, 2.0, 3.1],
+            [-2.0, 0.5, -2.9],
+        ] {
+            let (jl, jr) = (left_jacobian(&xi), right_jacobian(&xi));
+            let neg = [-xi[0], -xi[1], -xi[2]];
+            assert_eq!(right_jacobian(&neg), jl);
+            for (j, k) in [(jl, left_jacobian_inv(&xi)), (jr, right_jacobian_inv(&xi))] {
+                for r in 0..3 {
+                    for c in 0..3 {
+                        let p: f64 = (0..3).map(|m| j[r][m] * k[m][c]).sum();
+                        let want = if r == c { 1.0 } else { 0.0 };
+                        assert!(
+                            (p - want).abs() < 1e-12 * (1.0 + xi[0].abs() + xi[1].abs()),
+                            "{xi:?}"
+                        );
+                    }
+                }
+            }
+        }
+        let nan = left_jacobian(&[f64::NAN, 0.0, 0.0]);
+        assert!(nan.iter().flatten().all(|x| x.is_nan()));
+    }
+
+    #[test]
+    fn adjoint_conjugates() {
+        let g = exp(&[0.7f64, -1.3, 2.2]);
+        let xi = [0.4f64, 0.9, -0.6];
+        let ad = adjoint(&g);
+        let axi: [f64; 3] = core::array::from_fn(|i| (0..3).map(|k| ad[i][k] * xi[k]).sum());
+        let lhs = exp(&axi);
+        let rhs = compose(&compose(&g, &exp(&xi)), &inverse(&g));
+        assert!((0..3).all(|i| (0..3).all(|j| (lhs[i][j] - rhs[i][j]).abs() < 1e-14)));
+    }
+}

@@ -225,6 +225,13 @@ impl<T: Real> Geo<T> {
 
 /// `q·p`, but 0 when `p` is 0 and `q` infinite (an entry that overflows must not turn the
 /// exactly-zero entries of an axis-aligned w into NaN).
+/// C(θ) = (θ − sin θ)/θ³ for a scalar angle (even in θ), with this module's series/closed-form
+/// switch; shared with the SE(2) Jacobians. NaN for a non-finite θ.
+#[inline]
+pub(crate) fn c_coefficient<T: Real>(theta: T) -> T {
+    Geo::new(&[T::ZERO, T::ZERO, theta]).map_or(T::NAN, |g| g.c())
+}
+
 #[inline(always)]
 fn times<T: Real>(q: T, p: T) -> T {
     if q.is_finite() || p != T::ZERO {

@@ -18,7 +18,7 @@ mod exp;
 mod group;
 mod hat;
 mod interp;
-mod jacobian;
+pub(crate) mod jacobian;
 mod kernels;
 mod log;
 mod norm;

@@ -1196,6 +1196,20 @@ fn motion_t<T: F>(rd: &mut Reader) {
         }
         let t2 = [xi[0], xi[1], xi[5]];
         let h2 = se2::exp(&t2);
+        let (jl2, jr2) = (se2::left_jacobian(&t2), se2::right_jacobian(&t2));
+        let neg2 = [-t2[0], -t2[1], -t2[2]];
+        check!(
+            same(&se2::right_jacobian(&neg2), &jl2),
+            "se2 J_r(-xi) != J_l(xi) {t2:?}"
+        );
+        if !finite(&t2) {
+            check!(
+                all_nan(&jl2) && all_nan(&jr2),
+                "se2 Jacobian non-finite {t2:?}"
+            );
+        }
+        let _ = (se2::left_jacobian_inv(&t2), se2::right_jacobian_inv(&t2));
+        let _ = (se2::adjoint(&h2), se2::interpolate(&h2, &h2, xi[3]));
         if finite(&t2) && small_v {
             check!(
                 finite(&h2) && finite(&se2::log(&h2)),
