@@ -381,15 +381,7 @@ fn interpolate<'py>(
     t: &Bound<'py, PyAny>,
     check: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let raise = match check {
-        "raise" => true,
-        "none" => false,
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "`check` must be 'raise' or 'none', got {check:?}"
-            )));
-        }
-    };
+    let raise = crate::se3::raise_or_none(check)?;
     dispatch_many!(&[(g1, "g1"), (g2, "g2"), (t, "t")], |v| {
         map_n(
             py,

@@ -872,15 +872,7 @@ fn interpolate<'py>(
     t: &Bound<'py, PyAny>,
     check: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let raise = match check {
-        "raise" => true,
-        "none" => false,
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "`check` must be 'raise' or 'none', got {check:?}"
-            )));
-        }
-    };
+    let raise = raise_or_none(check)?;
     dispatch_many!(&[(g1, "g1"), (g2, "g2"), (t, "t")], |v| {
         map_n(
             py,
@@ -902,6 +894,17 @@ fn interpolate<'py>(
         )
         .map(Bound::into_any)
     })
+}
+
+/// The `check` of the interpolation functions: true for "raise", false for "none".
+pub(crate) fn raise_or_none(check: &str) -> PyResult<bool> {
+    match check {
+        "raise" => Ok(true),
+        "none" => Ok(false),
+        _ => Err(PyValueError::new_err(format!(
+            "`check` must be 'raise' or 'none', got {check:?}"
+        ))),
+    }
 }
 
 pub fn register(parent: &Bound<'_, PyModule>) -> PyResult<()> {
