@@ -177,3 +177,37 @@ def test_vee_check():
     with pytest.raises(ValueError) as info:
         so3.vee(s32)
     assert_names_index(str(info.value), (2,))
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32], ids=["f64", "f32"])
+def test_checked_kernels_name_the_first_bad_element_in_element_order(dtype):
+    # The batch check (so3.first_invalid per argument) against the broadcast path, which checks
+    # element by element: argument R1 at index i before R2 at i, and any index before a later
+    # one; N spans many blocks and the threads' chunks.
+    n = 20_011
+    good = rotations(rng_for("order", 0), (n,), dtype)
+    other = rotations(rng_for("order", 1), (n,), dtype)
+    fns = [so3.minus, lambda a, b: so3.slerp(a, b, np.full(a.shape[:-2], 0.25, dtype))]
+    for bad1, bad2 in [(17_001, 17_001), (17_002, 9_999), (64, 65), (None, 19_999), (5, None)]:
+        a, b = good.copy(), other.copy()
+        if bad1 is not None:
+            a[bad1] *= -1.0
+        if bad2 is not None:
+            b[bad2] *= 2.0
+        for fn in fns:
+            with pytest.raises(ValueError) as kernel:
+                fn(a, b)
+            with pytest.raises(ValueError) as broadcast:
+                fn(a, b[None])  # shapes differ: the broadcast path
+            first = min(i for i in (bad1, bad2) if i is not None)
+            name = "R1" if first == bad1 else "R2"
+            assert str(kernel.value).startswith(f"`{name}` at index ({first},)")
+            assert str(broadcast.value).startswith(f"`{name}` at index (0, {first})")
+    single = [so3.to_quat, so3.to_mrp, so3.to_gibbs]
+    for k in (0, 63, 64, n - 1):
+        r = good.copy()
+        r[k, 0] *= 3.0
+        for fn in single:
+            with pytest.raises(ValueError, match=rf"at index \({k},\)"):
+                fn(r)
+            assert np.array_equal(fn(good), fn(good[:, None])[:, 0])

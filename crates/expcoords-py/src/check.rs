@@ -78,27 +78,36 @@ impl Mode {
 
 /// `so3::validated` of every element of a chunk of rotation arguments, in the element
 /// function's order (each argument at index 0, then at 1, ...): the first failure with its index
-/// in the chunk, naming the argument after the first. Nothing to do for `Check::Unchecked`.
+/// in the chunk, naming the argument after the first. Nothing to do for `Check::Unchecked`, and
+/// nothing can fail under `Check::Project` (it projects); 'raise' runs the core's batch test
+/// [`so3::first_invalid`] on each argument (a later argument is searched only before the
+/// earliest failure found so far).
 pub fn rotations<T: Real, const N: usize>(
     check: Check<T>,
     args: [(&[Mat3<T>], &'static str); N],
 ) -> Result<(), (usize, Bad<T>)> {
-    if matches!(check, Check::Unchecked) {
+    let Check::Raise { tol } = check else {
         return Ok(());
-    }
-    let n = args.first().map_or(0, |a| a.0.len());
-    for i in 0..n {
-        for (j, (a, name)) in args.iter().enumerate() {
-            let r = so3::validated(&a[i], check).map(drop);
-            let r = if j == 0 {
-                r.map_err(Bad::from)
-            } else {
-                r.at(name)
-            };
-            r.map_err(|e| (i, e))?;
+    };
+    let mut first: Option<(usize, Result<(), Bad<T>>)> = None;
+    for (j, (a, name)) in args.iter().enumerate() {
+        let end = first.as_ref().map_or(a.len(), |f| f.0);
+        if let Some((i, e)) = so3::first_invalid(&a[..end], tol) {
+            let r = Err(e);
+            first = Some((
+                i,
+                if j == 0 {
+                    r.map_err(Bad::from)
+                } else {
+                    r.at(name)
+                },
+            ));
         }
     }
-    Ok(())
+    match first {
+        Some((i, r)) => r.map_err(|e| (i, e)),
+        None => Ok(()),
+    }
 }
 
 /// The kernel of a function checked by `Mode` (see `binding!`): `None` for 'project' (the

@@ -94,6 +94,22 @@ pub(crate) fn rotation_test<T: Real>(r: &Mat3<T>, tol: T) -> Result<(), Invalid<
     Ok(())
 }
 
+/// The first of `r` that fails the test of [`log_checked`] at `tol` (det ≤ 0 or
+/// max|RᵀR − I| > `tol`), with why; `None` when every one passes (non-finite matrices pass, as
+/// in [`validated`]). The same decision as a loop of [`validated`] with [`Check::Raise`], on the
+/// batch kernel.
+///
+/// ```
+/// use expcoords::so3::{exp, first_invalid, Invalid};
+/// let mut r = vec![exp(&[0.1f64, 0.2, 0.3]); 100];
+/// assert_eq!(first_invalid(&r, 1e-5), None);
+/// r[57][0][0] = 2.0;
+/// assert!(matches!(first_invalid(&r, 1e-5), Some((57, Invalid::NotRotation { .. }))));
+/// ```
+pub fn first_invalid<T: Real>(r: &[Mat3<T>], tol: T) -> Option<(usize, Invalid<T>)> {
+    super::kernels_check::test_slice(r, tol).err()
+}
+
 /// The matrix to use for `r` under `check`: `r` itself after the test of [`log_checked`]
 /// ([`Check::Raise`]), its nearest rotation ([`Check::Project`], [`nearest_rotation`]), or `r`
 /// unchecked. What every so3 function with a `check` option calls first.

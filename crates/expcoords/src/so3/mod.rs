@@ -24,6 +24,7 @@ mod interp;
 pub(crate) mod jacobian;
 pub(crate) mod jacobian_coefficients;
 mod kernels;
+mod kernels_check;
 mod kernels_group;
 mod kernels_jacobian;
 mod kernels_quat;
@@ -41,7 +42,7 @@ pub use axis_angle::{axis_angle, from_axis_angle};
 pub use branch::{
     angle_between, equivalent, equivalent_tol, log_branch, log_near, nearest_equivalent, unwrap,
 };
-pub use check::{Diagnostics, diagnostics, is_rotation, log_checked, validated};
+pub use check::{Diagnostics, diagnostics, first_invalid, is_rotation, log_checked, validated};
 pub use davenport::{AxesError, Davenport, from_davenport, to_davenport, to_davenport_locked};
 pub use error::{Error, Invalid};
 pub use euler::{EulerSeq, from_euler, to_euler, to_euler_locked};
