@@ -275,11 +275,12 @@ def main(argv: list[str] | None = None) -> int:
     rows, checks = run(args.quick, repeat)
     bench = Bench(repeat, 0.02 if args.quick else 0.2)
     floor = call_floor_ns()
+    batch = bench_targets.batch_targets(bench.t, 100_000 if args.quick else 1_000_000)
     targets = bench_targets.table(
-        bench_targets.batch_targets(bench.t, 100_000 if args.quick else 1_000_000),
+        batch,
         bench_targets.single_targets(bench.t, floor),
         bench_targets.pinocchio_rows(bench.t),
-    )
+    ) + bench_targets.profile_table(bench_targets.profile_rows(bench.t, batch))
     text = [
         "# expcoords benchmark",
         "",

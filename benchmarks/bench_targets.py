@@ -2,7 +2,12 @@
 
 Batch rows: ns per element at N = 1e6 (``--quick``: 1e5), fresh output, float64 and float32,
 each as a ratio to so3.exp (or so3.log for se3.log) of the same dtype timed in the same run,
-against the issue's target ratio. Single-call rows: ns per call on a float64 / float32 array
+against the issue's target ratio. Rows that miss their target are profiled (`profile_rows`):
+the same call into a preallocated ``out=``, and numpy's memory floor for the same bytes
+(reading each input with ``max``, writing an output of the result's shape: ``np.full`` fresh,
+``fill`` preallocated), which splits the time into the new array's page faults, memory traffic,
+and the kernel's arithmetic above the floor.
+Single-call rows: ns per call on a float64 / float32 array
 of the core shape (a Python float for a scalar argument), against twice numpy's own call floor
 (``np.sin`` on a (3,) array, timed in the same run), and so3.exp / so3.log against Pinocchio's
 ``pin.exp3`` / ``pin.log3`` when ``pin`` is installed (benchmarks/requirements-bench.txt).
@@ -112,8 +117,8 @@ GROUPS: list[tuple[str, float, str, list[tuple[str, Callable[..., Any], tuple[st
             ("so3.from_mrp", so3.from_mrp, ("w",)),
             ("so3.to_gibbs", so3.to_gibbs, ("R",)),
             ("so3.from_gibbs", so3.from_gibbs, ("w",)),
-            ("so3.to_euler", lambda r: so3.to_euler(r, "ZYX"), ("R",)),
-            ("so3.from_euler", lambda a: so3.from_euler("ZYX", a), ("w",)),
+            ("so3.to_euler", lambda r, **k: so3.to_euler(r, "ZYX", **k), ("R",)),
+            ("so3.from_euler", lambda a, **k: so3.from_euler("ZYX", a, **k), ("w",)),
         ],
     ),
     (
@@ -160,6 +165,90 @@ def batch_targets(t: Timer, n: int) -> list[Target]:
                 ns = t(lambda fn=fn, x=x: fn(*x), n)
                 rows.append(Target(group, label, name, ns, base[b], b, target, n))
     return rows
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Where a batch row's time goes (ns per element, same run as its `Target`)."""
+
+    row: Target
+    nbytes: int  # bytes read and written per element
+    out_ns: float | None  # into a preallocated out= (None: the function has no out=)
+    floor_fresh: float  # numpy reading the inputs and writing a fresh output of the same shape
+    floor_out: float  # ... writing into a preallocated one
+
+    def verdict(self) -> str:
+        r, base = self.row, self.row.base_ns
+        if self.floor_fresh / base > r.target:
+            return (
+                f"memory: numpy's floor for these {self.nbytes} B is already "
+                f"{self.floor_fresh / base:.2f}× so3.{r.base}"
+            )
+        if self.out_ns is not None and self.out_ns / base <= r.target:
+            return (
+                f"the fresh array: {r.ns - self.out_ns:.1f} ns of page faults "
+                f"(out= {self.out_ns / base:.2f}× meets it)"
+            )
+        spent = self.out_ns if self.out_ns is not None else r.ns
+        floor = self.floor_out if self.out_ns is not None else self.floor_fresh
+        return f"arithmetic: {spent - floor:.1f} ns above the memory floor"
+
+
+def profile_rows(t: Timer, rows: list[Target]) -> list[Profile]:
+    """A `Profile` of every row that misses its target, so3.exp's first for scale."""
+    labels = {label: (fn, args) for g in GROUPS for label, fn, args in g[3]}
+    labels["so3.exp"] = (so3.exp, ("w",))
+    missed = [r for r in rows if r.ratio > r.target]
+    if not missed:
+        return []
+    out = []
+    for name, dt in (("f64", np.float64), ("f32", np.float32)):
+        todo = [r for r in missed if r.dtype == name]
+        if not todo:
+            continue
+        d = _inputs(todo[0].n, dt)
+        exp_row = next(r for r in rows if r.dtype == name)
+        base = Target(
+            "scale", "so3.exp", name, exp_row.base_ns, exp_row.base_ns, "exp", 1.0, exp_row.n
+        )
+        for r in [base, *todo]:
+            fn, args = labels[r.function]
+            x = [d[a] for a in args]
+            res = np.asarray(fn(*x))
+            try:
+                fn(*x, out=res)
+                out_ns: float | None = t(lambda fn=fn, x=x, res=res: fn(*x, out=res), r.n)
+            except TypeError:
+                out_ns = None
+            read = sum(t(lambda a=a: a.max(), r.n) for a in x)
+            one = np.ones((), res.dtype)
+            fresh = t(lambda res=res, one=one: np.full(res.shape, one), r.n)
+            fill = t(lambda res=res, one=one: res.fill(one), r.n)
+            nbytes = (sum(a.nbytes for a in x) + res.nbytes) // r.n
+            out.append(Profile(r, nbytes, out_ns, read + fresh, read + fill))
+    return out
+
+
+def profile_table(profiles: list[Profile]) -> list[str]:
+    if not profiles:
+        return []
+    out = [
+        "",
+        "Where the time goes in the rows that miss their target (ns per element; memory floor: "
+        "numpy reading the inputs and writing an output of the same shape, fresh / into out=):",
+        "",
+        "| function | dtype | B/element | fresh | floor | out= | floor | where the time goes |",
+        "|---|---|---:|---:|---:|---:|---:|---|",
+    ]
+    for p in profiles:
+        r = p.row
+        o = "—" if p.out_ns is None else _fmt(p.out_ns)
+        verdict = "(the scale of the ratios)" if r.group == "scale" else p.verdict()
+        out.append(
+            f"| {r.function} | {r.dtype} | {p.nbytes} | {_fmt(r.ns)} | {_fmt(p.floor_fresh)} "
+            f"| {o} | {_fmt(p.floor_out)} | {verdict} |"
+        )
+    return out
 
 
 def single_targets(t: Timer, floor_ns: float) -> list[Target]:
