@@ -138,7 +138,7 @@ binding! {
     /// array([0.        , 3.14159265, 0.        ])
     fn rotvec_from_quat(q: Quat<T>; order: &str = "xyzw" => Order) -> Result<Vec3<T>>, out {
         so3::rotvec_from_quat(&order.read(q))?
-    }
+    } kernel |q, o| order.read_all(q, |q| so3::batch::rotvec_from_quat(q, o))
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -320,6 +320,16 @@ pub fn from_quat<T: Real>(q: &[super::Quat<T>], out: &mut [Mat3<T>]) -> Result<(
         .map_err(|(index, reason)| Error::Invalid { index, reason })
 }
 
+/// [`super::rotvec_from_quat`] of each quaternion; stops at the first zero quaternion.
+pub fn rotvec_from_quat<T: Real>(
+    q: &[super::Quat<T>],
+    out: &mut [Vec3<T>],
+) -> Result<(), Error<T>> {
+    same_len(q, out)?;
+    kernels_quat::rotvec_from_quat_slice(q, out)
+        .map_err(|(index, reason)| Error::Invalid { index, reason })
+}
+
 /// [`super::quat_from_rotvec`] of each rotation vector.
 pub fn quat_from_rotvec<T: Real>(
     w: &[Vec3<T>],

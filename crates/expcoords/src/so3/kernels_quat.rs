@@ -8,12 +8,14 @@
 //! matrix after an unscaled normalisation, valid where the largest component is between
 //! [`SMALL`](crate::real::Internal::SMALL) and [`BIG`](crate::real::Internal::BIG) (the scalar
 //! functions' scaled norms are exact there). No new approximation except in
-//! [`super::quat_from_rotvec`], whose fast path is exp's (polynomial sin/cos); every lane is
-//! bitwise the scalar function.
+//! [`super::quat_from_rotvec`], whose fast path is exp's (polynomial sin/cos), and in
+//! [`super::rotvec_from_quat`], whose is log's θ/|v| with the finer polynomial atan; every lane
+//! is bitwise the scalar function.
 
 use core::convert::Infallible;
 
 use super::quat_matrix::{matrix, shepperd_fast};
+use super::quaternion::rotvec_from_quat_fast;
 use super::{Invalid, Mat3, Quat, Vec3, exp};
 use crate::Real;
 use crate::simd::{Flat, Lane, all_finite, blocks, blocks1, kernel, m9, mat3, none};
@@ -95,6 +97,20 @@ impl<T: Real> Lane<T, 3, 0, 0, 4> for QuatFromRotvec {
     }
     fn slow(&self, w: &[T; 3], _: &[T; 0], _: &[T; 0]) -> Result<[T; 4], Infallible> {
         Ok(super::quaternion::quat_from_rotvec_slow(w))
+    }
+}
+
+/// [`super::rotvec_from_quat`] (the zero quaternion is the scalar function's error).
+struct RotvecFromQuat;
+
+impl<T: Real> Lane<T, 4, 0, 0, 3> for RotvecFromQuat {
+    type Error = Invalid<T>;
+    #[inline(always)]
+    fn fast(&self, q: &[T; 4], _: &[T; 0], _: &[T; 0]) -> ([T; 3], bool) {
+        rotvec_from_quat_fast(q)
+    }
+    fn slow(&self, q: &[T; 4], _: &[T; 0], _: &[T; 0]) -> Result<[T; 3], Invalid<T>> {
+        super::rotvec_from_quat(q)
     }
 }
 
@@ -187,6 +203,15 @@ fn from_quat_blocks<T: Real, const L: usize>(
 }
 
 #[inline(always)]
+fn rotvec_from_quat_blocks<T: Real, const L: usize>(
+    q: &[Quat<T>],
+    out: &mut [Vec3<T>],
+) -> Result<(), (usize, Invalid<T>)> {
+    let n = q.len();
+    blocks::<T, _, L, 4, 0, 0, 3>(&RotvecFromQuat, q, none(n), none(n), out)
+}
+
+#[inline(always)]
 fn quat_from_rotvec_blocks<T: Real, const L: usize>(w: &[Vec3<T>], out: &mut [Quat<T>]) {
     blocks1::<T, _, L, 3, 4>(&QuatFromRotvec, w, out)
 }
@@ -228,6 +253,14 @@ kernel! {
     pub(crate) fn from_quat_slice<T>(q: &[Quat<T>], out: &mut [Mat3<T>])
         -> Result<(), (usize, Invalid<T>)>
         = from_quat_blocks in from_quat_builds,
+        lanes f32/f64: baseline 8/4, avx2 16/8, avx512 32/16,
+}
+
+kernel! {
+    /// `out[i] = rotvec_from_quat(q[i])`; stops at the first zero quaternion.
+    pub(crate) fn rotvec_from_quat_slice<T>(q: &[Quat<T>], out: &mut [Vec3<T>])
+        -> Result<(), (usize, Invalid<T>)>
+        = rotvec_from_quat_blocks in rotvec_from_quat_builds,
         lanes f32/f64: baseline 8/4, avx2 16/8, avx512 32/16,
 }
 
@@ -291,6 +324,24 @@ mod tests {
                 let upto = first.unwrap_or(n);
                 let want = |i: usize| m9(&super::super::from_quat(&q[i]).unwrap());
                 assert_bitwise(&m.flat::<9>()[..upto], want, name);
+                assert_eq!(got.err().map(|e| e.0), first, "{name}");
+            }
+            // Negative scalar parts, signed zeros, identities and q_w = 0 beside the above.
+            let qs: Vec<Quat<T>> = (0..n)
+                .map(|i| match i % 6 {
+                    1 => q[i].map(|x| -x),
+                    2 => [-q[i][0], -T::ZERO, q[i][2], T::ZERO],
+                    3 => [q[i][0], T::ZERO, -T::ZERO, T::ZERO],
+                    4 => [T::ZERO, q[i][1], q[i][2], q[i][3]],
+                    _ => q[i],
+                })
+                .collect();
+            for (name, f) in rotvec_from_quat_builds::all::<T>() {
+                let got = f(&qs, &mut o3);
+                let first = (0..n).find(|&i| super::super::rotvec_from_quat(&qs[i]).is_err());
+                let upto = first.unwrap_or(n);
+                let want = |i: usize| super::super::rotvec_from_quat(&qs[i]).unwrap();
+                assert_bitwise(&o3[..upto], want, name);
                 assert_eq!(got.err().map(|e| e.0), first, "{name}");
             }
             for (name, f) in quat_from_rotvec_builds::all::<T>() {

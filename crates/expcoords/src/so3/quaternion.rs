@@ -6,8 +6,9 @@
 use super::log::angle_over_norm;
 use super::norm::norm3;
 use super::{Invalid, Mat3, Vec3, exp, quat_matrix};
-use crate::Real;
 use crate::linalg::finite;
+use crate::simd::all_finite;
+use crate::{Real, poly};
 
 /// A quaternion `[w, x, y, z]` (scalar first).
 pub type Quat<T> = [T; 4];
@@ -193,6 +194,10 @@ pub(crate) fn quat_from_rotvec_slow<T: Real>(w: &Vec3<T>) -> Quat<T> {
 /// ```
 #[inline]
 pub fn rotvec_from_quat<T: Real>(q: &Quat<T>) -> Result<Vec3<T>, Invalid<T>> {
+    let (w, fast) = rotvec_from_quat_fast(q);
+    if fast {
+        return Ok(w);
+    }
     if !q.iter().all(|x| x.is_finite()) {
         return Ok([T::NAN; 3]);
     }
@@ -214,6 +219,43 @@ pub fn rotvec_from_quat<T: Real>(q: &Quat<T>) -> Result<Vec3<T>, Invalid<T>> {
     let v = [q[1], q[2], q[3]];
     let f = angle_over_norm(norm3(&v), q[0]);
     Ok([f * v[0], f * v[1], f * v[2]])
+}
+
+/// [`rotvec_from_quat`]'s branch-free path (the batch kernel's), and whether it applies: a
+/// finite q with q_w ≠ 0 whose largest component is at most [`BIG`](crate::real::Internal::BIG)
+/// and whose largest vector component is at least [`SMALL`](crate::real::Internal::SMALL), so
+/// that no rescaling is needed (identities, subnormal and huge quaternions, q_w = 0 and
+/// non-finite input take the scalar route).
+///
+/// The sign of q_w is taken off (−0 components become +0, as [`canonical_sign`]); then log's
+/// θ/|v|: below [`Real::LOG_SERIES_MAX`] in |v|/q_w its series, above it 2·atan2(|v|, q_w)/|v|
+/// by the polynomial atan with the finer reduction ([`poly::atan2_pos_fine`], ≤ 1 eps
+/// relative; f32 evaluates it in f64 and rounds once), so the rotation vector stays within the
+/// 2 eps of the 60-digit reference that libm's atan2 gave (tests/test_quat_scale.py).
+#[inline(always)]
+pub(crate) fn rotvec_from_quat_fast<T: Real>(q: &Quat<T>) -> (Vec3<T>, bool) {
+    let s = if q[0] < T::ZERO { -T::ONE } else { T::ONE };
+    let pos = |x: T| {
+        let y = x * s;
+        if y == T::ZERO { T::ZERO } else { y }
+    };
+    let (qw, v) = (q[0].abs(), [pos(q[1]), pos(q[2]), pos(q[3])]);
+    let mv = v[0].abs().max(v[1].abs()).max(v[2].abs());
+    let good = all_finite(q) & (qw != T::ZERO) & (qw.max(mv) <= T::BIG) & (mv >= T::SMALL);
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let ratio = n / qw;
+    let series = T::TWO / qw * (T::ONE - ratio * ratio / T::from_f64(3.0));
+    let atan = if T::IS_F64 {
+        poly::atan2_pos_fine(n, qw)
+    } else {
+        T::from_f64(poly::atan2_pos_fine(n.to_f64(), qw.to_f64()))
+    };
+    let f = if ratio < T::LOG_SERIES_MAX {
+        series
+    } else {
+        T::TWO * atan / n
+    };
+    ([f * v[0], f * v[1], f * v[2]], good)
 }
 
 /// ±q with w ≥ 0, and at w = 0 the first non-zero of (x, y, z) positive; −0 becomes +0.
