@@ -226,9 +226,21 @@ fn compose_blocks<T: Real, const L: usize>(a: &[Mat4<T>], b: &[Mat4<T>], out: &m
     blocks2::<T, _, L, 16, 16, 16>(&Compose, a.flat(), b.flat(), out.flat_mut())
 }
 
+/// Inverse: f64 element by element (in-cache, AVX2: 5.0 against 7.2 ns by structure of
+/// arrays), f32 by blocks (6.9 against 7.2 ns).
 #[inline(always)]
 fn inverse_blocks<T: Real, const L: usize>(g: &[Mat4<T>], out: &mut [Mat4<T>]) {
-    blocks1::<T, _, L, 16, 16>(&Inverse, g.flat(), out.flat_mut())
+    if !T::IS_F64 {
+        return blocks1::<T, _, L, 16, 16>(&Inverse, g.flat(), out.flat_mut());
+    }
+    for (gi, oi) in g.flat::<16>().iter().zip(out.flat_mut::<16>()) {
+        let (m, good) = <Inverse as Lane<T, 16, 0, 0, 16>>::fast(&Inverse, gi, &[], &[]);
+        *oi = if good {
+            m
+        } else {
+            flat16(&super::inverse(&mat4(gi)))
+        };
+    }
 }
 
 #[inline(always)]
@@ -236,9 +248,18 @@ fn act_blocks<T: Real, const L: usize>(g: &[Mat4<T>], x: &[Vec3<T>], out: &mut [
     blocks2::<T, _, L, 16, 3, 3>(&Act, g.flat(), x, out)
 }
 
+/// The adjoint element by element: its 36 results transposed back from structure of arrays cost
+/// more than they save (in-cache, AVX2: 9.9 against 14.7 ns f64, 10.3 against 13.1 ns f32).
 #[inline(always)]
 fn adjoint_blocks<T: Real, const L: usize>(g: &[Mat4<T>], out: &mut [Mat6<T>]) {
-    blocks1::<T, _, L, 16, 36>(&Adjoint, g.flat(), out.flat_mut())
+    for (gi, oi) in g.flat::<16>().iter().zip(out.flat_mut::<36>()) {
+        let (m, good) = <Adjoint as Lane<T, 16, 0, 0, 36>>::fast(&Adjoint, gi, &[], &[]);
+        *oi = if good {
+            m
+        } else {
+            flat36(&super::adjoint(&mat4(gi)))
+        };
+    }
 }
 
 kernel! {
