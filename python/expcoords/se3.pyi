@@ -489,7 +489,7 @@ def approx_equal(
     (np.False_, np.True_)
     """
 
-def coupling(xi: npt.ArrayLike) -> _Floats:
+def coupling(xi: npt.ArrayLike, out: _Floats | None = None) -> _Floats:
     """The coupling block Q(v, omega) of the SE(3) left Jacobian, its top-right 3×3 block.
 
     ``Q = hat(v)/2 + c1 (W V + V W + W V W) + c2 (W² V + V W² − 3 W V W)
@@ -506,6 +506,8 @@ def coupling(xi: npt.ArrayLike) -> _Floats:
     ----------
     xi : array_like, shape (..., 6)
         Twists (v, omega).
+    out : ndarray, shape (..., 3, 3), optional
+        Where to write the result (same dtype as the computation).
 
     Returns
     -------

@@ -352,7 +352,7 @@ def nearest_rotation(R: npt.ArrayLike, out: _Floats | None = None) -> _Floats:
 
 # --- branch structure (log_branch, log_near, unwrap, equivalent) ---
 @overload
-def log_branch(R: _F32, k: npt.ArrayLike, check: _Check = "raise") -> _F32:
+def log_branch(R: _F32, k: npt.ArrayLike, check: _Check = "raise", out: _F32 | None = None) -> _F32:
     """The k-th exponential coordinates of rotation matrices, ``(θ + 2πk)·u``.
 
     θ ∈ [0, π] and u are the angle and axis of `log` (MLS Prop. 2.5: θ' = θ ± 2πk).
@@ -380,6 +380,8 @@ def log_branch(R: _F32, k: npt.ArrayLike, check: _Check = "raise") -> _F32:
         a ``ValueError``.
     check : {"raise", "project", "none"}, default "raise"
         As for `log`.
+    out : ndarray, shape (broadcast batch shape) + (3,), optional
+        Where to write the result (same dtype as the computation).
 
     Returns
     -------
@@ -400,7 +402,9 @@ def log_branch(R: _F32, k: npt.ArrayLike, check: _Check = "raise") -> _F32:
     """
 
 @overload
-def log_branch(R: npt.ArrayLike, k: npt.ArrayLike, check: _Check = "raise") -> _Floats: ...
+def log_branch(
+    R: npt.ArrayLike, k: npt.ArrayLike, check: _Check = "raise", out: _Floats | None = None
+) -> _Floats: ...
 @overload
 def log_near(R: _F32, reference: _F32, check: _Check = "raise", out: _F32 | None = None) -> _F32:
     """The exponential coordinates of R nearest (Euclidean) to a reference vector.

@@ -140,6 +140,8 @@ binding! {
     /// ----------
     /// xi : array_like, shape (..., 6)
     ///     Twists (v, omega).
+    /// out : ndarray, shape (..., 3, 3), optional
+    ///     Where to write the result (same dtype as the computation).
     ///
     /// Returns
     /// -------
@@ -156,7 +158,7 @@ binding! {
     /// >>> xi = np.array([0.3, -0.2, 0.5, 0.4, 1.1, -0.7])
     /// >>> bool(np.all(se3.coupling(xi) == se3.left_jacobian(xi)[:3, 3:]))
     /// True
-    fn coupling(xi: Twist<T>) -> Mat3<T> {
+    fn coupling(xi: Twist<T>) -> Mat3<T>, out {
         se3::coupling(xi)
     }
 }

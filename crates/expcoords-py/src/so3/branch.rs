@@ -41,6 +41,8 @@ use crate::map::{Arg, Batch};
 ///     a ``ValueError``.
 /// check : {"raise", "project", "none"}, default "raise"
 ///     As for `log`.
+/// out : ndarray, shape (broadcast batch shape) + (3,), optional
+///     Where to write the result (same dtype as the computation).
 ///
 /// Returns
 /// -------
@@ -59,13 +61,14 @@ use crate::map::{Arg, Batch};
 /// >>> so3.log_branch(np.eye(3), 2)
 /// array([12.56637061,  0.        ,  0.        ])
 #[pyfunction]
-#[pyo3(signature = (R, k, check="raise"))]
+#[pyo3(signature = (R, k, check="raise", out=None))]
 #[allow(non_snake_case)]
 fn log_branch<'py>(
     py: Python<'py>,
     R: &Bound<'py, PyAny>,
     k: &Bound<'py, PyAny>,
     check: &str,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     // An integer argument beside a float one: written out with the pieces of `binding!`.
     fn go<'py, T: Float>(
@@ -73,11 +76,12 @@ fn log_branch<'py>(
         r: &Bound<'py, PyArrayDyn<T>>,
         k: &Bound<'py, PyArrayDyn<i64>>,
         check: Mode,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let (r, k) = (Arg::new(r, "R"), Arg::new(k, "k"));
         let batch = Batch::of([(r.shape(), "R", &[3, 3]), (k.shape(), "k", &[])])?;
         let (rs, ks) = (r.elems::<Mat3<T>>(), k.elems::<i64>());
-        batch.map(py, None, |[i, j]| {
+        batch.map(py, out, |[i, j]| {
             Ok::<Vec3<T>, so3::Invalid<T>>(so3::log_branch(
                 &so3::validated(&rs[i], check.get())?,
                 ks[j],
@@ -87,8 +91,8 @@ fn log_branch<'py>(
     let check = Mode::parse(check)?;
     let k = ints(k, "k")?;
     match promote([(R, "R")])? {
-        Floats::F64([r]) => go(py, &r, &k, check),
-        Floats::F32([r]) => go(py, &r, &k, check),
+        Floats::F64([r]) => go(py, &r, &k, check, out),
+        Floats::F32([r]) => go(py, &r, &k, check, out),
     }
 }
 
