@@ -49,7 +49,9 @@ def _out_shape(case: Case, batch: tuple[int, ...]) -> tuple[int, ...]:
 def test_out_is_filled_and_returned(case, dtype, batch):
     x = case.inputs(rng_for("out", case.id, batch, dtype), batch, dtype)
     ref = case(*x)[0]
-    out = np.full(_out_shape(case, batch), -7.0, dtype=dtype)
+    # A boolean result (is_rotation, approx_equal, ...) takes a bool out.
+    kind = np.bool_ if np.asarray(ref).dtype == np.bool_ else dtype
+    out = np.full(_out_shape(case, batch), -7.0, dtype=kind)
     res = case(*x, out=out)[0]
     assert res is out
     # A 0-d result is a numpy scalar without out= and the 0-d `out` with it (as numpy's ufuncs).

@@ -975,7 +975,9 @@ def mean(
     True
     """
 
-def is_transform(g: npt.ArrayLike, tol: float | None = None) -> np.bool_ | npt.NDArray[np.bool_]:
+def is_transform(
+    g: npt.ArrayLike, tol: float | None = None, out: npt.NDArray[np.bool_] | None = None
+) -> np.bool_ | npt.NDArray[np.bool_]:
     """Whether each 4x4 matrix is a rigid motion (rotation block and bottom row within tol).
 
     Finite, rotation block with det > 0 and max|R^T R - I| <= tol, bottom row within tol of
@@ -987,6 +989,8 @@ def is_transform(g: npt.ArrayLike, tol: float | None = None) -> np.bool_ | npt.N
     g : array_like, shape (..., 4, 4)
     tol : float, optional
         Default 1e-5 (float64) or 1e-4 (float32), the tolerance of ``log(check="raise")``.
+    out : ndarray of bool, shape (...), optional
+        Where to write the result.
 
     Returns
     -------

@@ -274,7 +274,9 @@ def from_axis_angle(
            [ 0.,  0.,  1.]])
     """
 
-def is_rotation(R: npt.ArrayLike, tol: float | None = None) -> np.bool_ | npt.NDArray[np.bool_]:
+def is_rotation(
+    R: npt.ArrayLike, tol: float | None = None, out: npt.NDArray[np.bool_] | None = None
+) -> np.bool_ | npt.NDArray[np.bool_]:
     """Whether each matrix is a rotation: finite, det > 0 and max|R^T R - I| <= tol.
 
     Parameters
@@ -283,6 +285,8 @@ def is_rotation(R: npt.ArrayLike, tol: float | None = None) -> np.bool_ | npt.ND
     tol : float, optional
         Tolerance on the orthogonality defect; default 1e-5 (float64) or 1e-4 (float32), the
         tolerance of ``log(check="raise")``.
+    out : ndarray of bool, shape (...), optional
+        Where to write the result.
 
     Returns
     -------

@@ -16,6 +16,8 @@ binding! {
     /// g : array_like, shape (..., 4, 4)
     /// tol : float, optional
     ///     Default 1e-5 (float64) or 1e-4 (float32), the tolerance of ``log(check="raise")``.
+    /// out : ndarray of bool, shape (...), optional
+    ///     Where to write the result.
     ///
     /// Returns
     /// -------
@@ -30,7 +32,7 @@ binding! {
     /// >>> bad[3, 0] = 0.5
     /// >>> se3.is_transform(np.stack([np.eye(4), bad]))
     /// array([ True, False])
-    fn is_transform(g: Mat4<T>; tol: Option<f64> = None) -> bool {
+    fn is_transform(g: Mat4<T>; tol: Option<f64> = None) -> bool, out {
         se3::is_transform(g, tol.map_or(T::ROTATION_TOL, T::from_f64))
     }
 }

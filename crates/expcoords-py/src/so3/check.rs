@@ -13,6 +13,8 @@ binding! {
     /// tol : float, optional
     ///     Tolerance on the orthogonality defect; default 1e-5 (float64) or 1e-4 (float32), the
     ///     tolerance of ``log(check="raise")``.
+    /// out : ndarray of bool, shape (...), optional
+    ///     Where to write the result.
     ///
     /// Returns
     /// -------
@@ -25,7 +27,7 @@ binding! {
     /// >>> from expcoords import so3
     /// >>> so3.is_rotation(np.stack([np.eye(3), np.diag([-1.0, 1.0, 1.0]), 2 * np.eye(3)]))
     /// array([ True, False, False])
-    fn is_rotation(R: Mat3<T>; tol: Option<f64> = None) -> bool {
+    fn is_rotation(R: Mat3<T>; tol: Option<f64> = None) -> bool, out {
         so3::is_rotation(R, tol.map_or(T::ROTATION_TOL, T::from_f64))
     }
 }
