@@ -1,6 +1,6 @@
 //! Single-thread ns per element of the batch kernels, each against a plain loop of its scalar
 //! function and as a ratio to the batch exp of the same run (rows interleaved, best of 7).
-//! `cargo run --release -p expcoords --example kernel_timing [-- N]`
+//! `cargo run --release -p expcoords --example kernel_timing [-- N [NAME-PART]]`
 use expcoords::so3::{self, Check, Mat3, Vec3, batch};
 use expcoords::{Real, se2, se3, so2};
 use std::hint::black_box;
@@ -125,6 +125,36 @@ fn rows<'a, T: Real>(d: &'a Data<T>, n: usize) -> Vec<Row<'a>> {
             z9,
             |o| batch::slerp(&d.r, &d.r2, &d.t, o),
             |i| { so3::slerp(&d.r[i], &d.r2[i], d.t[i]) }
+        ),
+        row!(
+            "so3.distance",
+            T::ZERO,
+            |o| batch::distance(&d.r, &d.r2, o),
+            |i| { so3::distance(&d.r[i], &d.r2[i]) }
+        ),
+        row!(
+            "so3.approx_equal",
+            false,
+            |o| batch::approx_equal(&d.r, &d.r2, o, None),
+            |i| { so3::approx_equal(&d.r[i], &d.r2[i], None) }
+        ),
+        row!(
+            "so3.equivalent",
+            false,
+            |o| batch::equivalent(&d.w, &d.v, o, None),
+            |i| { so3::equivalent(&d.w[i], &d.v[i], None) }
+        ),
+        row!(
+            "so3.from_euler",
+            z9,
+            |o| batch::from_euler(so3::EulerSeq::parse("ZYX").unwrap(), &d.w, o),
+            |i| { so3::from_euler(so3::EulerSeq::parse("ZYX").unwrap(), &d.w[i]) }
+        ),
+        row!(
+            "so3.to_euler",
+            z3,
+            |o| batch::to_euler(&d.r, so3::EulerSeq::parse("ZYX").unwrap(), o),
+            |i| { so3::to_euler(&d.r[i], so3::EulerSeq::parse("ZYX").unwrap()) }
         ),
         row!(
             "se3.compose",
@@ -261,9 +291,15 @@ fn rows<'a, T: Real>(d: &'a Data<T>, n: usize) -> Vec<Row<'a>> {
     ]
 }
 
-fn report<T: Real>(label: &str, n: usize) {
+fn report<T: Real>(label: &str, n: usize, only: &str) {
     let d = data::<T>(n);
     let mut rows = rows(&d, n);
+    // so3.exp (the reference) and the rows whose name contains `only`.
+    let mut k = 0;
+    rows.retain(|r| {
+        k += 1;
+        k == 1 || r.0.contains(only)
+    });
     let mut best = vec![(f64::INFINITY, f64::INFINITY); rows.len()];
     for _ in 0..7 {
         for (k, (_, batch, scalar)) in rows.iter_mut().enumerate() {
@@ -283,6 +319,7 @@ fn main() {
         .nth(1)
         .and_then(|a| a.parse().ok())
         .unwrap_or(1 << 14);
-    report::<f64>("f64", n);
-    report::<f32>("f32", n);
+    let only = std::env::args().nth(2).unwrap_or_default();
+    report::<f64>("f64", n, &only);
+    report::<f32>("f32", n, &only);
 }

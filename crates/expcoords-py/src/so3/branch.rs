@@ -311,7 +311,7 @@ binding! {
     /// np.True_
     fn equivalent(w1: Vec3<T>, w2: Vec3<T>; tol: Option<f64> = None) -> bool {
         so3::equivalent(w1, w2, tol.map(T::from_f64))
-    }
+    } kernel |a, b, o| so3::batch::equivalent(a, b, o, tol.map(T::from_f64))
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

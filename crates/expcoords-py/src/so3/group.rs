@@ -272,6 +272,8 @@ binding! {
     fn distance(R1: Mat3<T>, R2: Mat3<T>; check: &str = "raise" => Mode) -> Result<T>, out {
         let r1 = so3::validated(R1, check.get())?;
         so3::distance(&r1, &so3::validated(R2, check.get()).at("R2")?)
+    } kernel |a, b, o| {
+        crate::check::kernel(check, [(a, "R1"), (b, "R2")], || so3::batch::distance(a, b, o))
     }
 }
 
@@ -322,6 +324,11 @@ binding! {
         let atol = atol.map(|a| T::from_f64(if degrees { a.to_radians() } else { a }));
         let r1 = so3::validated(R1, check.get())?;
         so3::approx_equal(&r1, &so3::validated(R2, check.get()).at("R2")?, atol)
+    } kernel |a, b, o| {
+        let atol = atol.map(|x| T::from_f64(if degrees { x.to_radians() } else { x }));
+        crate::check::kernel(check, [(a, "R1"), (b, "R2")], || {
+            so3::batch::approx_equal(a, b, o, atol)
+        })
     }
 }
 

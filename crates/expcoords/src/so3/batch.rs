@@ -14,9 +14,9 @@
 
 use super::jacobian::Which;
 use super::kernels_quat::{self, ToVector};
-use super::{Check, Error, Mat3, Vec3, kernels_group, kernels_jacobian};
+use super::{Check, Error, Mat3, Vec3, kernels_distance, kernels_group, kernels_jacobian};
 use crate::Real;
-use crate::batch::{map, map2, same_len, try_map};
+use crate::batch::{map, same_len, try_map};
 
 /// [`super::hat`] of each vector.
 pub fn hat<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
@@ -132,6 +132,8 @@ pub fn unwrap<T: Real>(w: &mut [Vec3<T>], lane: usize) -> Result<(), Error<T>> {
 }
 
 /// [`super::equivalent`] of each pair.
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::equivalent`] of each pair.
 pub fn equivalent<T: Real>(
     w1: &[Vec3<T>],
     w2: &[Vec3<T>],
@@ -139,9 +141,7 @@ pub fn equivalent<T: Real>(
     tol: Option<T>,
 ) -> Result<(), Error<T>> {
     same_len3(w1, w2, out)?;
-    for ((o, a), b) in out.iter_mut().zip(w1).zip(w2) {
-        *o = super::equivalent(a, b, tol);
-    }
+    kernels_distance::equivalent_slice(w1, w2, out, tol);
     Ok(())
 }
 
@@ -285,8 +285,34 @@ pub fn minus<T: Real>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Vec3<T>]) -> Resu
 }
 
 /// [`super::distance`] of each pair.
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::distance`] of each pair.
 pub fn distance<T: Real>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [T]) -> Result<(), Error<T>> {
-    map2(a, b, out, super::distance)
+    same_len3(a, b, out)?;
+    kernels_distance::distance_slice(a, b, out);
+    Ok(())
+}
+
+/// [`super::approx_equal`] of each pair (`atol` `None`: [`super::approx_equal_tol`]).
+///
+/// ```
+/// use expcoords::so3::{self, batch};
+/// let a = [so3::exp(&[0.1f64, 0.2, 0.3]); 2];
+/// let b = [a[0], so3::exp(&[0.1, 0.2, 0.3 + 1e-6])];
+/// let mut out = [false; 2];
+/// batch::approx_equal(&a, &b, &mut out, None).unwrap();
+/// assert_eq!(out, [true, false]);
+/// ```
+pub fn approx_equal<T: Real>(
+    a: &[Mat3<T>],
+    b: &[Mat3<T>],
+    out: &mut [bool],
+    atol: Option<T>,
+) -> Result<(), Error<T>> {
+    same_len3(a, b, out)?;
+    let atol = atol.unwrap_or_else(super::approx_equal_tol);
+    kernels_distance::approx_equal_slice(a, b, out, atol);
+    Ok(())
 }
 
 /// [`super::slerp`] of each pair at the matching `t`.

@@ -1,5 +1,5 @@
 //! The branch structure of exponential coordinates: every logarithm, the one nearest a
-//! reference, unwrapping sequences, and equivalence of rotation vectors.
+//! reference, and unwrapping sequences (equivalence of rotation vectors: `equivalence.rs`).
 //!
 //! exp is not injective (MLS §2.2, after Prop. 2.5): with R = exp(θ·u), θ ∈ [0, π], |u| = 1,
 //! the logarithms of R are exactly the vectors (θ + 2πk)·u, k ∈ ℤ — negative k point along
@@ -379,56 +379,6 @@ pub fn unwrap<T: Real>(seq: &mut [Vec3<T>]) {
     }
 }
 
-/// The geodesic angle in [0, π] between exp(w1) and exp(w2): the angle of exp(w1)ᵀexp(w2),
-/// 2·atan2(|vec(q₁*·q₂)|, |scalar(q₁*·q₂)|) from the half-angle quaternions (Solà et al.
-/// eq. 109), with no `acos` (accurate to a few eps even for nearly equal rotations).
-/// Non-finite input gives NaN.
-///
-/// ```
-/// use expcoords::so3::angle_between;
-/// let pi = std::f64::consts::PI;
-/// assert!(angle_between(&[pi, 0.0, 0.0], &[-pi, 0.0, 0.0]) < 1e-15);
-/// assert!((angle_between(&[0.0f64, 0.0, 0.1], &[0.0, 0.0, -0.2]) - 0.3).abs() < 1e-15);
-/// ```
-pub fn angle_between<T: Real>(w1: &Vec3<T>, w2: &Vec3<T>) -> T {
-    // Non-finite input: all-NaN quaternions, so the result is NaN.
-    let (a, b) = (super::quat_from_rotvec(w1), super::quat_from_rotvec(w2));
-    // conj(a)·b = (a0 b0 + a·b, a0 b − b0 a − a × b).
-    let scalar = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-    let v = [
-        a[0] * b[1] - b[0] * a[1] - (a[2] * b[3] - a[3] * b[2]),
-        a[0] * b[2] - b[0] * a[2] - (a[3] * b[1] - a[1] * b[3]),
-        a[0] * b[3] - b[0] * a[3] - (a[1] * b[2] - a[2] * b[1]),
-    ];
-    T::TWO * norm3(&v).atan2(scalar.abs())
-}
-
-/// The default tolerance of [`equivalent`]: 256·eps·max(1, |w1|, |w2|).
-///
-/// Forming exp(w) rounds θ = |w| by ~eps·|w| and the quaternion product adds a few eps, so
-/// equal rotations come out a few eps·max(1, |w|) apart; 256 leaves two orders of margin while
-/// still separating rotations 6e-14 rad (f64) / 3e-5 rad (f32) apart at |w| ≤ 1.
-pub fn equivalent_tol<T: Real>(w1: &Vec3<T>, w2: &Vec3<T>) -> T {
-    let m = T::ONE.max(norm3(w1)).max(norm3(w2));
-    T::from_f64(256.0) * T::EPS * m
-}
-
-/// Whether `w1` and `w2` are exponential coordinates of the same rotation: the geodesic angle
-/// [`angle_between`] ≤ `tol` (`None`: [`equivalent_tol`]). False when either is non-finite.
-/// For rotation matrices use [`super::approx_equal`].
-///
-/// ```
-/// use expcoords::so3::equivalent;
-/// let pi = std::f64::consts::PI;
-/// assert!(equivalent(&[0.5f64, 0.0, 0.0], &[0.5 - 2.0 * pi, 0.0, 0.0], None));
-/// assert!(equivalent(&[0.0f64; 3], &[0.0, 2.0 * pi, 0.0], None));
-/// assert!(!equivalent(&[0.5f64, 0.0, 0.0], &[-0.5, 0.0, 0.0], None));
-/// ```
-pub fn equivalent<T: Real>(w1: &Vec3<T>, w2: &Vec3<T>, tol: Option<T>) -> bool {
-    let tol = tol.unwrap_or_else(|| equivalent_tol(w1, w2));
-    angle_between(w1, w2) <= tol
-}
-
 #[cfg(test)]
 mod tests {
     use super::super::exp;
@@ -563,29 +513,6 @@ mod tests {
         let mut c = orig.clone();
         unwrap(&mut c);
         assert_eq!(c, orig);
-    }
-
-    #[test]
-    fn equivalence() {
-        assert!(equivalent(&[PI, 0.0, 0.0], &[-PI, 0.0, 0.0], None));
-        assert!(equivalent(
-            &[0.3f64, 0.4, 0.0],
-            &[
-                0.3 * (1.0 - 2.0 * PI / 0.5),
-                0.4 * (1.0 - 2.0 * PI / 0.5),
-                0.0
-            ],
-            None
-        ));
-        assert!(!equivalent(&[0.0f64; 3], &[1e-12, 0.0, 0.0], None));
-        assert!(equivalent(&[0.0f64; 3], &[1e-12, 0.0, 0.0], Some(1e-11)));
-        assert!(!equivalent(&[f64::NAN, 0.0, 0.0], &[0.0; 3], None));
-        assert!(equivalent(&[1e300f64, 0.0, 0.0], &[1e300, 0.0, 0.0], None));
-        assert!(equivalent(
-            &[0.0f32, 0.0, 2.0 * std::f32::consts::PI],
-            &[0.0; 3],
-            None
-        ));
     }
 
     /// Fuzz regressions: for huge |w| the rounding of u·w exceeds the 2π steps, and the

@@ -1,7 +1,7 @@
 //! Group operations of SO(3): composition, inverse, action, right-⊕/⊖, geodesic distance, adjoint
 //! (Solà et al. 2018, "A micro Lie theory", §2–3).
 
-use super::log::{angle_of_parts, scaled_unit_parts, unit_parts};
+use super::log::{angle_fast, angle_of_parts, scaled_unit_parts, unit_parts};
 use super::{Mat3, Vec3, exp, log};
 use crate::Real;
 use crate::linalg::{finite, matmul, matmul_tn};
@@ -100,8 +100,10 @@ pub fn identity<T: Real>() -> Mat3<T> {
 /// θ = 2·atan2(|v|, q_w) of Shepperd's quaternion (q_w, v) of `r` (no `acos` of the trace), and
 /// below the series switch of [`log`] (|v|/q_w < [`Real::LOG_SERIES_MAX`]) its series
 /// (θ/|v|)·|v|, truncation < eps/10, exact to half an ulp for subnormal angles: the same
-/// formula as [`distance`] (`angle_of_parts`, so `magnitude(r) == distance(I, r)` bitwise).
-/// Accuracy: ≤ 2 eps relative from the smallest subnormal angle to exactly π. Non-finite input
+/// formula as [`distance`] (`angle_fast` in its range — the polynomial atan, ≤ 2 ulp — and
+/// `angle_of_parts` with libm's atan2 elsewhere, so `magnitude(r) == distance(I, r)` bitwise).
+/// Accuracy: ≤ 2 eps relative from the smallest subnormal angle to exactly π (1.75 measured
+/// against the 50-digit oracle over 5k angles, 1.68 before the polynomial). Non-finite input
 /// gives NaN. No validation; entries above `BIG` are scaled first (finite in, finite out).
 ///
 /// ```
@@ -112,6 +114,10 @@ pub fn identity<T: Real>() -> Mat3<T> {
 /// ```
 #[inline]
 pub fn magnitude<T: Real>(r: &Mat3<T>) -> T {
+    let (t, fast) = angle_fast(r);
+    if fast {
+        return t;
+    }
     match scaled_unit_parts(r) {
         Some((v, n, qw)) => angle_of_parts(&v, n, qw),
         None => T::NAN,
@@ -156,6 +162,13 @@ pub fn minus<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> Vec3<T> {
 /// atan2(|v|, 0) = π/2 exactly). Non-finite input gives NaN. `distance(a, b) == distance(b, a)`
 /// up to rounding.
 ///
+/// The atan is the polynomial `poly::atan2_pos` (≤ 2 ulp) wherever `log::angle_fast` applies
+/// (finite moderate entries, q_w > 0, max|vᵢ| ≥ `SMALL`): what the vectorised batch kernel runs,
+/// so `batch::distance` is this function bitwise; libm's atan2 on the rest (half turns, tiny
+/// and subnormal angles, huge and non-finite entries). Measured against the 50-digit oracle
+/// (5k angles from 1e-5 to π and within 1e-7 of π): worst 1.75 eps f64 (libm: 1.68, the
+/// series' worst), 1.68 eps32.
+///
 /// ```
 /// use expcoords::so3::{distance, exp};
 /// let a = exp(&[0.0f64, 0.0, 0.0]);
@@ -167,7 +180,22 @@ pub fn minus<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> Vec3<T> {
 /// ```
 #[inline]
 pub fn distance<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> T {
-    match unit_parts(&matmul_tn(a, b)) {
+    relative_angle(&matmul_tn(a, b))
+}
+
+/// The angle of the relative rotation `p = aᵀb` of [`distance`]: `angle_fast` (the
+/// polynomial atan, what the batch kernel runs) where it applies, else [`relative_angle_slow`].
+#[inline(always)]
+pub(crate) fn relative_angle<T: Real>(p: &Mat3<T>) -> T {
+    let (t, fast) = angle_fast(p);
+    if fast { t } else { relative_angle_slow(p) }
+}
+
+/// Tiny and subnormal angles (scaled |v|), half turns, huge and non-finite entries:
+/// [`angle_of_parts`] of Shepperd's quaternion with libm's atan2 (NaN for non-finite input).
+#[cold]
+pub(crate) fn relative_angle_slow<T: Real>(p: &Mat3<T>) -> T {
+    match unit_parts(p) {
         Some((v, n, qw)) => angle_of_parts(&v, n, qw),
         None => T::NAN,
     }

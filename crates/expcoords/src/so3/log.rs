@@ -107,6 +107,36 @@ pub(crate) fn angle_of_parts<T: Real>(v: &Vec3<T>, n: T, qw: T) -> T {
     }
 }
 
+/// The rotation angle of `r` ([`angle_of_parts`] of its Shepperd quaternion) branch-free, for
+/// the distance kernels and the common range of `distance`, `approx_equal` and `magnitude`.
+/// Returns (θ, applies).
+///
+/// Above the series switch θ = 2·atan2(|v|, q_w) by the polynomial [`poly::atan2_pos`]
+/// (≤ 2 ulp; libm's atan2 is ≤ 1 ulp: measured against the 50-digit oracle the angle stays
+/// within 1.7 eps relative, the series' worst, see the kernel's file); below it the series
+/// (θ/|v|)·|v| of [`angle_of_parts`], the same operations. It applies where every entry is
+/// finite and Σ|rᵢⱼ| ≤ [`BIG`](crate::real::Internal::BIG) (Shepperd's sums cannot
+/// overflow), q_w > 0 (no half-turn tie) and [`SMALL`](crate::real::Internal::SMALL) ≤
+/// max|vᵢ| ≤ `BIG`, where |v| needs no scaling (it is then `norm3`'s value bitwise, and
+/// subnormal angles, which need the scaling, stay on the slow path).
+#[inline(always)]
+pub(crate) fn angle_fast<T: Real>(r: &Mat3<T>) -> (T, bool) {
+    let size = r.iter().flatten().fold(T::ZERO, |s, &x| s + x.abs());
+    let [qw, v0, v1, v2] = quat_matrix::shepperd_fast(r);
+    let m = v0.abs().max(v1.abs()).max(v2.abs());
+    let n = (v0 * v0 + v1 * v1 + v2 * v2).sqrt();
+    let ratio = n / qw;
+    let series = T::TWO / qw * (T::ONE - ratio * ratio / T::from_f64(3.0)) * n;
+    let atan = T::TWO * poly::atan2_pos(n, qw);
+    let theta = if n < qw * T::LOG_SERIES_MAX && ratio < T::LOG_SERIES_MAX {
+        series
+    } else {
+        atan
+    };
+    let applies = (size <= T::BIG) & (qw > T::ZERO) & (m >= T::SMALL) & (m <= T::BIG);
+    (theta, applies)
+}
+
 /// [`unit_parts`] of `r`, first scaled by [`SCALE_DOWN`](crate::real::Internal::SCALE_DOWN) when an entry exceeds
 /// [`BIG`](crate::real::Internal::BIG) (only non-rotations have such entries) so that no sum in Shepperd's method can
 /// overflow: finite in, finite out. Rotations are not scaled.
