@@ -83,22 +83,43 @@ pub fn rotations<T: Real, const N: usize>(
     check: Check<T>,
     args: [(&[Mat3<T>], &'static str); N],
 ) -> Result<(), (usize, Bad<T>)> {
-    if matches!(check, Check::Unchecked) {
-        return Ok(());
-    }
-    let n = args.first().map_or(0, |a| a.0.len());
-    for i in 0..n {
-        for (j, (a, name)) in args.iter().enumerate() {
-            let r = so3::validated(&a[i], check).map(drop);
-            let r = if j == 0 {
-                r.map_err(Bad::from)
-            } else {
-                r.at(name)
-            };
-            r.map_err(|e| (i, e))?;
+    let one = |i: usize, j: usize| -> Result<(), (usize, Bad<T>)> {
+        let (a, name) = args[j];
+        let r = so3::validated(&a[i], check).map(drop);
+        let r = if j == 0 {
+            r.map_err(Bad::from)
+        } else {
+            r.at(name)
+        };
+        r.map_err(|e| (i, e))
+    };
+    match check {
+        Check::Unchecked => Ok(()),
+        Check::Raise { tol } => {
+            // The vectorised test, argument by argument (each only up to the first failure found
+            // so far); the earliest index wins, ties to the earlier argument: the element order
+            // of the loop below. That element's error is then built as the loop builds it.
+            let mut first: Option<(usize, usize)> = None;
+            for (j, (a, _)) in args.iter().enumerate() {
+                let upto = first.map_or(a.len(), |(i, _)| i);
+                if let Err(so3::Error::Invalid { index, .. }) =
+                    so3::batch::check_rotations(&a[..upto], tol)
+                {
+                    first = Some((index, j));
+                }
+            }
+            first.map_or(Ok(()), |(i, j)| one(i, j))
+        }
+        Check::Project => {
+            let n = args.first().map_or(0, |a| a.0.len());
+            for i in 0..n {
+                for j in 0..N {
+                    one(i, j)?;
+                }
+            }
+            Ok(())
         }
     }
-    Ok(())
 }
 
 /// The kernel of a function checked by `Mode` (see `binding!`): `None` for 'project' (the

@@ -51,6 +51,25 @@ pub fn log<T: Real>(r: &[Mat3<T>], out: &mut [Vec3<T>], check: Check<T>) -> Resu
         .map_err(|(index, reason)| Error::Invalid { index, reason })
 }
 
+/// The first matrix that [`super::validated`] rejects under [`Check::Raise`] with this `tol`
+/// (det ≤ 0 or max|RᵀR − I| > tol; a non-finite matrix passes), as [`Error::Invalid`].
+///
+/// Vectorised like [`exp`]; the same decisions and errors as [`super::validated`] element by
+/// element.
+///
+/// ```
+/// use expcoords::so3::{self, batch};
+/// let i = so3::identity::<f64>();
+/// let r = [i, i, [[2.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]]];
+/// assert!(batch::check_rotations(&r[..2], 1e-5).is_ok());
+/// let e = batch::check_rotations(&r, 1e-5).unwrap_err();
+/// assert!(matches!(e, so3::Error::Invalid { index: 2, .. }));
+/// ```
+pub fn check_rotations<T: Real>(r: &[Mat3<T>], tol: T) -> Result<(), Error<T>> {
+    super::kernels::rotation_test_slice(r, tol)
+        .map_err(|(index, reason)| Error::Invalid { index, reason })
+}
+
 /// [`super::nearest_rotation`] of each matrix.
 pub fn nearest_rotation<T: Real>(r: &[Mat3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
     map(r, out, super::nearest_rotation)

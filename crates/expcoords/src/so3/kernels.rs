@@ -21,6 +21,7 @@
 //! | log f64 | 8 | 8 (19.7) | 16 (12.9) |
 //! | log f32 | 16 | 16 (8.3) | 32 (4.7) |
 
+use alloc::vec;
 use core::convert::Infallible;
 
 use super::{Check, Invalid, Mat3, Vec3, check, exp, log};
@@ -80,6 +81,31 @@ impl<T: Real> Lane<T, 9, 0, 0, 3> for LogChecked<T> {
     }
 }
 
+/// The test of [`super::validated`] under [`Check::Raise`] (`check::rotation_test`): no output,
+/// only whether the element passes (det > 0 and max|RᵀR − I| ≤ tol; non-finite passes).
+struct RotationTest<T>(T);
+
+impl<T: Real> Lane<T, 9, 0, 0, 0> for RotationTest<T> {
+    type Error = Invalid<T>;
+    #[inline(always)]
+    fn fast(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> ([T; 0], bool) {
+        // Finite input: `rotation_test`'s test on the same values; a non-finite entry makes
+        // the defect ∞ or NaN (NaN passes both here and there; ∞ goes to `slow`, which passes).
+        let (defect, det) = check::defect_det(&mat3(m));
+        ([], !(det <= T::ZERO || defect > self.0))
+    }
+    fn slow(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> Result<[T; 0], Invalid<T>> {
+        check::rotation_test(&mat3(m), self.0).map(|()| [])
+    }
+}
+
+#[inline(always)]
+fn rotation_test_blocks<T: Real, const L: usize>(r: &[Mat3<T>], tol: T) -> LogResult<T> {
+    let n = r.len();
+    let mut out = vec![[T::ZERO; 0]; n]; // zero-sized: no allocation
+    blocks::<T, _, L, 9, 0, 0, 0>(&RotationTest(tol), r.flat(), none(n), none(n), &mut out)
+}
+
 #[inline(always)]
 fn exp_blocks<T: Real, const L: usize>(w: &[Vec3<T>], out: &mut [Mat3<T>]) {
     blocks1::<T, _, L, 3, 9>(&Exp, w, out.flat_mut())
@@ -110,6 +136,13 @@ kernel! {
     /// invalid element stops the loop.
     pub(crate) fn log_slice<T>(r: &[Mat3<T>], out: &mut [Vec3<T>], tol: Option<T>) -> LogResult<T>
         = log_blocks in log_builds,
+        lanes f32/f64: baseline 16/8, avx2 16/8, avx512 32/16,
+}
+
+kernel! {
+    /// The first element of `r` that [`super::validated`] rejects under `Check::Raise { tol }`.
+    pub(crate) fn rotation_test_slice<T>(r: &[Mat3<T>], tol: T) -> LogResult<T>
+        = rotation_test_blocks in rotation_test_builds,
         lanes f32/f64: baseline 16/8, avx2 16/8, avx512 32/16,
 }
 
@@ -174,6 +207,29 @@ mod tests {
                 }
             }
         }
+    }
+
+    fn check_rotation_test<T: Real>() {
+        for (name, f) in rotation_test_builds::all::<T>() {
+            for n in lengths() {
+                for kind in [None, Some(0), Some(1), Some(2), Some(3)] {
+                    let m = matrices::<T>(n, n as u64 + 11, kind);
+                    let tol = T::ROTATION_TOL;
+                    let want = (0..n).find_map(|i| {
+                        let e = super::super::validated(&m[i], Check::Raise { tol });
+                        e.err().map(|e| (i, e))
+                    });
+                    let got = f(&m, tol).err();
+                    assert_eq!(format!("{got:?}"), format!("{want:?}"), "{name} n={n}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rotation_test_equals_validated() {
+        check_rotation_test::<f64>();
+        check_rotation_test::<f32>();
     }
 
     #[test]
