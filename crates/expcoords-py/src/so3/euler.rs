@@ -141,14 +141,25 @@ fn from_euler<'py>(
         let a = Arg::new(a, "angles");
         let batch = Batch::of([(a.shape(), "angles", &[3])])?;
         let angles = a.elems::<Vec3<T>>();
-        batch.map(py, None, |[i]| {
+        let each = |[i]: [usize; 1]| {
             let e = if degrees {
                 angles[i].map(|x| x * radian::<T>())
             } else {
                 angles[i]
             };
             Ok::<Mat3<T>, core::convert::Infallible>(so3::from_euler(seq, &e))
-        })
+        };
+        // Radians: the core's vectorised kernel over each chunk (bitwise `so3::from_euler`).
+        let run = |start: usize, o: &mut [Mat3<T>]| {
+            if !degrees && so3::batch::from_euler(seq, &angles[start..start + o.len()], o).is_ok() {
+                return Ok(());
+            }
+            for (k, slot) in o.iter_mut().enumerate() {
+                *slot = each([start + k]).map_err(|e| (start + k, e))?;
+            }
+            Ok(())
+        };
+        batch.run(py, None, each, run)
     }
     let seq = Seq::parse(seq)?;
     match promote([(angles, "angles")])? {

@@ -14,7 +14,9 @@
 
 use super::jacobian::Which;
 use super::kernels_quat::{self, ToVector};
-use super::{Check, Error, Mat3, Vec3, kernels_distance, kernels_group, kernels_jacobian};
+use super::{
+    Check, Error, Mat3, Vec3, kernels_distance, kernels_euler, kernels_group, kernels_jacobian,
+};
 use crate::Real;
 use crate::batch::{map, same_len, try_map};
 
@@ -386,13 +388,16 @@ pub fn to_euler<T: Real>(
 }
 
 /// [`super::from_euler`] of each angle triple.
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::from_euler`] of each triple.
 pub fn from_euler<T: Real>(
     seq: super::EulerSeq,
     angles: &[Vec3<T>],
     out: &mut [Mat3<T>],
 ) -> Result<(), Error<T>> {
-    let frame = seq.frame();
-    map(angles, out, |a| super::from_davenport(&frame, a))
+    same_len(angles, out)?;
+    kernels_euler::from_davenport_slice(&seq.frame(), angles, out);
+    Ok(())
 }
 
 /// [`super::to_mrp`] of each matrix.

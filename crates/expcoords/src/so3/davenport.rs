@@ -20,6 +20,7 @@ use super::quaternion::{Quat, qmul, to_quat};
 use super::{Mat3, Vec3, quat_matrix};
 use crate::Real;
 use crate::linalg::{cross, dot, finite};
+use crate::poly;
 use core::fmt;
 
 /// Why three axes cannot define Davenport angles.
@@ -178,11 +179,12 @@ impl<T: Real> Davenport<T> {
         self.extrinsic
     }
 
-    /// The quaternion (w, x, y, z) of the angles, unnormalised only by rounding.
-    #[inline]
-    pub(crate) fn quat(&self, angles: &Vec3<T>) -> Quat<T> {
+    /// The quaternion (w, x, y, z) of the angles, unnormalised only by rounding, from
+    /// (sin, cos) of each half angle by `sincos`.
+    #[inline(always)]
+    fn quat_with(&self, angles: &Vec3<T>, sincos: impl Fn(T) -> (T, T)) -> Quat<T> {
         let elem = |k: usize| {
-            let (s, c) = (angles[k] * T::HALF).sin_cos();
+            let (s, c) = sincos(angles[k] * T::HALF);
             let n = &self.axes[k];
             [c, s * n[0], s * n[1], s * n[2]]
         };
@@ -193,6 +195,29 @@ impl<T: Real> Davenport<T> {
             qmul(&qmul(&q0, &q1), &q2)
         }
     }
+
+    /// [`Self::quat_with`] libm's sin/cos: any finite angles.
+    #[inline]
+    pub(crate) fn quat(&self, angles: &Vec3<T>) -> Quat<T> {
+        self.quat_with(angles, |h| h.sin_cos())
+    }
+}
+
+/// [`from_davenport`]'s fast path, branch-free for the batch kernel: the compensated
+/// polynomial sin/cos ([`poly::sincos_fine_any`], within 1 eps of libm) of the half angles
+/// (the entries' worst error against the oracle unchanged, 2.31 eps); applies where every
+/// |θₖ/2| ≤ [`SINCOS_MAX`](crate::real::Internal::SINCOS_MAX) (2^19 f64, 2^11 f32; false
+/// for NaN and ±∞). Returns (R, applies).
+#[inline(always)]
+pub(crate) fn from_davenport_fast<T: Real>(
+    frame: &Davenport<T>,
+    angles: &Vec3<T>,
+) -> (Mat3<T>, bool) {
+    let q = frame.quat_with(angles, poly::sincos_fine_any);
+    let ok = angles
+        .iter()
+        .fold(true, |ok, &a| ok & ((a * T::HALF).abs() <= T::SINCOS_MAX));
+    (quat_matrix::matrix(q[0], q[1], q[2], q[3]), ok)
 }
 
 #[inline(always)]
@@ -228,6 +253,17 @@ pub(crate) fn wrap<T: Real>(x: T) -> T {
 /// ```
 #[inline]
 pub fn from_davenport<T: Real>(frame: &Davenport<T>, angles: &Vec3<T>) -> Mat3<T> {
+    let (r, fast) = from_davenport_fast(frame, angles);
+    if fast {
+        r
+    } else {
+        from_davenport_slow(frame, angles)
+    }
+}
+
+/// [`from_davenport`] beyond the polynomials' range: libm's sin/cos; NaN for non-finite angles.
+#[cold]
+pub(crate) fn from_davenport_slow<T: Real>(frame: &Davenport<T>, angles: &Vec3<T>) -> Mat3<T> {
     if !angles.iter().all(|a| a.is_finite()) {
         return [[T::NAN; 3]; 3];
     }

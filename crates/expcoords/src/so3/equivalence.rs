@@ -12,9 +12,9 @@ use crate::poly;
 /// eq. 109), with no `acos` (accurate to a few eps even for nearly equal rotations).
 /// Non-finite input gives NaN.
 ///
-/// Where both vectors are in exp's polynomial range ([`angle_fast`]) the quaternions are
+/// Where both vectors are in exp's polynomial range (`angle_fast`) the quaternions are
 /// [`super::quat_from_rotvec`]'s polynomial ones and the atan is the polynomial
-/// [`poly::atan2_pos`] (≤ 2 ulp), what the batch kernel runs; elsewhere libm's atan2.
+/// `poly::atan2_pos` (≤ 2 ulp), what the batch kernel runs; elsewhere libm's atan2.
 ///
 /// ```
 /// use expcoords::so3::angle_between;

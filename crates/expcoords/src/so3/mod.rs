@@ -26,6 +26,7 @@ pub(crate) mod jacobian;
 pub(crate) mod jacobian_coefficients;
 mod kernels;
 mod kernels_distance;
+mod kernels_euler;
 mod kernels_group;
 mod kernels_jacobian;
 mod kernels_quat;

@@ -1,0 +1,105 @@
+//! Vectorised batch kernels of Euler and Davenport angles (internal), on the block machinery
+//! of `simd.rs`.
+//!
+//! from_euler / from_davenport: the product of the elementary quaternions
+//! (cos(θₖ/2), sin(θₖ/2)·nₖ) in the frame's order (Solà et al. eq. 12), then its matrix
+//! (eq. 115), with the compensated polynomial sin/cos (`poly::sincos_fine_any`, within 1 eps
+//! of libm; the plain `poly::sincos`, ≤ 2 ulp, broke the 4-eps round-trip bound of
+//! `davenport.rs`'s test at 5 eps) of the half angles:
+//! `davenport::from_davenport_fast`, which the scalar function runs first, so the results are
+//! bitwise its. Lanes with a half angle beyond `SINCOS_MAX` (2^19 f64, 2^11 f32) or non-finite
+//! are recomputed by the scalar function (libm's sin/cos; NaN).
+//!
+//! Accuracy against the 50-digit oracle (`tests/oracle_euler.py`; the bound of
+//! `tests/test_euler_lock.py`, 4 eps, is unchanged): on 1440 angle triples over the 24
+//! sequences (a quarter beyond ±π) the worst entrywise error is 2.31 eps (f64) and 2.82 eps32,
+//! as with libm (mean 0.899 → 0.897, 0.887 → 0.886).
+
+use core::convert::Infallible;
+
+use super::davenport::{Davenport, from_davenport_fast, from_davenport_slow};
+use super::{Mat3, Vec3};
+use crate::Real;
+use crate::simd::{Flat, Lane, blocks1, kernel, m9};
+
+/// [`super::from_davenport`] in this frame.
+struct FromDavenport<'a, T>(&'a Davenport<T>);
+
+impl<T: Real> Lane<T, 3, 0, 0, 9> for FromDavenport<'_, T> {
+    type Error = Infallible;
+    #[inline(always)]
+    fn fast(&self, a: &[T; 3], _: &[T; 0], _: &[T; 0]) -> ([T; 9], bool) {
+        let (r, ok) = from_davenport_fast(self.0, a);
+        (m9(&r), ok)
+    }
+    fn slow(&self, a: &[T; 3], _: &[T; 0], _: &[T; 0]) -> Result<[T; 9], Infallible> {
+        Ok(m9(&from_davenport_slow(self.0, a)))
+    }
+}
+
+#[inline(always)]
+fn from_davenport_blocks<T: Real, const L: usize>(
+    frame: &Davenport<T>,
+    angles: &[Vec3<T>],
+    out: &mut [Mat3<T>],
+) {
+    blocks1::<T, _, L, 3, 9>(&FromDavenport(frame), angles, out.flat_mut())
+}
+
+kernel! {
+    /// `out[i] = from_davenport(frame, angles[i])` for equal-length slices.
+    pub(crate) fn from_davenport_slice<T>(frame: &Davenport<T>, angles: &[Vec3<T>],
+        out: &mut [Mat3<T>]) -> ()
+        = from_davenport_blocks in from_davenport_builds,
+        lanes f32/f64: baseline 8/8, avx2 16/4, avx512 32/8,
+}
+
+#[cfg(test)]
+mod tests {
+    //! Every compiled build against the scalar functions, bitwise (see `kernels.rs`), on angle
+    //! triples with ±0, ±π, subnormal, 2·SINCOS_MAX, huge, NaN and ±∞ lanes, for Euler frames
+    //! of both orders and a general Davenport frame.
+    use super::*;
+    use crate::simd::testing::{angles, assert_bitwise, lengths};
+
+    fn check_type<T: Real>() {
+        let s = T::from_f64(0.5f64.sqrt());
+        let frames = [
+            super::super::EulerSeq::parse("ZYX").unwrap().frame::<T>(),
+            super::super::EulerSeq::parse("xzx").unwrap().frame::<T>(),
+            Davenport::new(
+                &[
+                    [s, s, T::ZERO],
+                    [T::ZERO, T::ZERO, T::ONE],
+                    [s, -s, T::ZERO],
+                ],
+                true,
+            )
+            .unwrap(),
+        ];
+        for n in lengths() {
+            let (x, y, z) = (angles::<T>(n, 1), angles::<T>(n, 2), angles::<T>(n, 3));
+            let a: Vec<Vec3<T>> = (0..n)
+                .map(|i| [x[i], y[(i + 3) % n], z[(i + 5) % n]])
+                .collect();
+            let mut m = vec![[[T::ZERO; 3]; 3]; n];
+            for f in &frames {
+                for (name, k) in from_davenport_builds::all::<T>() {
+                    k(f, &a, &mut m);
+                    let want = |i: usize| m9(&super::super::from_davenport(f, &a[i]));
+                    assert_bitwise(m.flat::<9>(), want, &format!("from_davenport {name}"));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_build_equals_the_scalar_functions_bitwise_f64() {
+        check_type::<f64>();
+    }
+
+    #[test]
+    fn every_build_equals_the_scalar_functions_bitwise_f32() {
+        check_type::<f32>();
+    }
+}
