@@ -11,7 +11,7 @@ use super::davenport::{degree, radian, warn_if_locked};
 
 use crate::check::Mode;
 use crate::dtype::{Float, Floats, promote};
-use crate::map::{Arg, Batch};
+use crate::map::{Arg, Bad, Batch};
 use crate::options::Seq;
 
 /// Euler angles of rotation matrices for any of the 12 sequences, intrinsic or extrinsic.
@@ -78,14 +78,39 @@ fn to_euler<'py>(
         let rs = r.elems::<Mat3<T>>();
         let scale = if degrees { degree::<T>() } else { T::ONE };
         let locked = AtomicBool::new(false);
-        let out = batch.map(py, None, |[i]| {
+        let each = |[i]: [usize; 1]| {
             let m = so3::validated(&rs[i], check.get())?;
             let (a, lock) = so3::to_euler_locked(&m, seq);
             if lock {
                 locked.store(true, Ordering::Relaxed);
             }
-            Ok::<Vec3<T>, so3::Invalid<T>>(a.map(|x| x * scale))
-        })?;
+            Ok::<Vec3<T>, Bad<T>>(a.map(|x| x * scale))
+        };
+        // 'raise' and 'none': the vectorised check and the core's kernel over each chunk
+        // (bitwise `so3::to_euler_locked`, scaled as `each` scales); 'project': `each`.
+        let run = |start: usize, o: &mut [Vec3<T>]| {
+            let chunk = &rs[start..start + o.len()];
+            if check.keeps_input() {
+                crate::check::rotations(check.get(), [(chunk, "R")])
+                    .map_err(|(k, e)| (start + k, e))?;
+                if let Ok(lock) = so3::batch::to_euler_locked(chunk, seq, o) {
+                    if lock {
+                        locked.store(true, Ordering::Relaxed);
+                    }
+                    if degrees {
+                        for a in o.iter_mut() {
+                            *a = a.map(|x| x * scale);
+                        }
+                    }
+                    return Ok(());
+                }
+            }
+            for (k, slot) in o.iter_mut().enumerate() {
+                *slot = each([start + k]).map_err(|e| (start + k, e))?;
+            }
+            Ok(())
+        };
+        let out = batch.run(py, None, each, run)?;
         warn_if_locked(py, &locked)?;
         Ok(out)
     }

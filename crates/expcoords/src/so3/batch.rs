@@ -378,13 +378,36 @@ pub fn quat_from_rotvec<T: Real>(
 }
 
 /// [`super::to_euler`] of each matrix (the frame of `seq` is built once).
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::to_euler`] of each element.
 pub fn to_euler<T: Real>(
     r: &[Mat3<T>],
     seq: super::EulerSeq,
     out: &mut [Vec3<T>],
 ) -> Result<(), Error<T>> {
-    let frame = seq.frame();
-    map(r, out, |m| super::to_davenport(m, &frame))
+    to_euler_locked(r, seq, out).map(drop)
+}
+
+/// [`super::to_euler_locked`] of each matrix: the angles, and whether any element is exactly
+/// at the gimbal lock.
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::to_euler_locked`] of each element.
+///
+/// ```
+/// use expcoords::so3::{self, batch, EulerSeq};
+/// let seq = EulerSeq::parse("ZYZ").unwrap();
+/// let r = [so3::from_euler(seq, &[0.3f64, 0.0, -0.7]), so3::exp(&[0.1, 0.2, 0.3])];
+/// let mut out = [[0.0; 3]; 2];
+/// assert!(batch::to_euler_locked(&r, seq, &mut out).unwrap());
+/// assert_eq!(out[1], so3::to_euler(&r[1], seq));
+/// ```
+pub fn to_euler_locked<T: Real>(
+    r: &[Mat3<T>],
+    seq: super::EulerSeq,
+    out: &mut [Vec3<T>],
+) -> Result<bool, Error<T>> {
+    same_len(r, out)?;
+    Ok(kernels_euler::to_davenport_slice(&seq.frame(), r, out))
 }
 
 /// [`super::from_euler`] of each angle triple.

@@ -295,6 +295,11 @@ pub(crate) fn from_davenport_slow<T: Real>(frame: &Davenport<T>, angles: &Vec3<T
 /// Angles are in (−π, π]; the middle one in [−λ, π − λ] (see the module docs). Non-finite
 /// input gives NaN and `false`. No validation of `r`.
 ///
+/// Computation: away from the locks, half turns and non-finite input (`to_davenport_fast`,
+/// what the batch kernel runs) the atan2 are the polynomial `atan2_pos_fine` (≤ 1 eps
+/// relative) on the branch-free Shepperd quaternion; elsewhere `to_quat`, scaled norms and
+/// libm's atan2.
+///
 /// ```
 /// use expcoords::so3::{from_davenport, to_davenport_locked, Davenport};
 /// let d = Davenport::new(&[[0.0f64, 0.0, 1.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], false).unwrap();
@@ -305,6 +310,67 @@ pub(crate) fn from_davenport_slow<T: Real>(frame: &Davenport<T>, angles: &Vec3<T
 /// ```
 #[inline]
 pub fn to_davenport_locked<T: Real>(r: &Mat3<T>, frame: &Davenport<T>) -> (Vec3<T>, bool) {
+    let (a, fast) = to_davenport_fast(r, frame);
+    if fast {
+        return (a, false);
+    }
+    to_davenport_slow(r, frame)
+}
+
+/// atan2(y, x) ∈ (−π, π] for finite (y, x) ≠ (0, 0), neither −0: [`poly::atan2_pos_fine`] of
+/// (|y|, |x|) (≤ 1 eps relative; it takes x = 0 < y), reflected to π − ψ (π as hi + lo) for
+/// x < 0 and negated for y < 0, as libm's quadrants. Branch-free.
+#[inline(always)]
+fn atan2_any<T: Real>(y: T, x: T) -> T {
+    let psi = poly::atan2_pos_fine(y.abs(), x.abs());
+    let (hi, lo) = (T::TWO * T::PIO2_HILO[0], T::TWO * T::PIO2_HILO[1]);
+    let t = if x < T::ZERO { (hi - psi) + lo } else { psi };
+    if y < T::ZERO { -t } else { t }
+}
+
+/// [`to_davenport_locked`]'s fast path, branch-free for the batch kernel: the same method on
+/// Shepperd's quaternion by selects (`quat_matrix::shepperd_fast`, normalised unscaled, as
+/// `to_quat` where it scales nothing), the three atan2 by [`atan2_any`] / `atan2_pos_fine`
+/// (≤ 1 eps relative; libm's ≤ 0.5 ulp) and the norms of (a, b), (c, d) unscaled. Applies where
+/// every entry is finite, q_w > 0 (the canonical sign needs no tie rule), the quaternion's
+/// largest component and those of (a, b) and (c, d) lie in [`SMALL`, `BIG`] (no scaling, and
+/// never a lock: a lock is an exact zero pair). Returns (angles, applies).
+#[inline(always)]
+pub(crate) fn to_davenport_fast<T: Real>(r: &Mat3<T>, frame: &Davenport<T>) -> (Vec3<T>, bool) {
+    let q = quat_matrix::shepperd_fast(r);
+    let n = (((q[0] * q[0] + q[1] * q[1]) + q[2] * q[2]) + q[3] * q[3]).sqrt();
+    let (w, v) = (q[0] / n, [q[1] / n, q[2] / n, q[3] / n]);
+    let (va, vb, vc) = (dot(&v, &frame.m1), dot(&v, &frame.m2), dot(&v, &frame.mc));
+    let [h0, h1] = frame.half;
+    let a = (h0 * w - h1 * vb) + T::ZERO;
+    let b = (h0 * va - h1 * vc) + T::ZERO;
+    let c = (h0 * vb + h1 * w) + T::ZERO;
+    let d = (h0 * vc + h1 * va) + T::ZERO;
+    let (sigma, delta) = (atan2_any(b, a), atan2_any(d, c));
+    // norm3 of (c, d, 0) and (a, b, 0), summed as it sums them.
+    let ncd = (c * c + d * d + T::ZERO * T::ZERO).sqrt();
+    let nab = (a * a + b * b + T::ZERO * T::ZERO).sqrt();
+    let phi = T::TWO * poly::atan2_pos_fine(ncd, nab);
+    let (a1, a3) = (sigma + delta, sigma - delta);
+    let mid = phi - frame.lambda;
+    let mid = if frame.flipped { -mid } else { mid };
+    let out = if frame.extrinsic {
+        [a3, mid, a1]
+    } else {
+        [a1, mid, a3]
+    };
+    let big = |x: T, y: T| x.abs().max(y.abs());
+    let in_range = |m: T| (m >= T::SMALL) & (m <= T::BIG);
+    let qm = big(q[0], q[1]).max(big(q[2], q[3]));
+    let finite = r.iter().flatten().fold(true, |f, x| f & x.is_finite());
+    let ok = finite & (q[0] > T::ZERO) & in_range(qm) & in_range(big(c, d)) & in_range(big(a, b));
+    (out.map(wrap), ok)
+}
+
+/// [`to_davenport_locked`] outside the fast path (non-finite, half turns, the locks and their
+/// tiny neighbourhoods where the norms scale): `to_quat`, scaled norms and libm's atan2.
+#[cold]
+pub(crate) fn to_davenport_slow<T: Real>(r: &Mat3<T>, frame: &Davenport<T>) -> (Vec3<T>, bool) {
     if !finite(r) {
         return ([T::NAN; 3], false);
     }

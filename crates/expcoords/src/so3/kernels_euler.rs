@@ -17,10 +17,12 @@
 
 use core::convert::Infallible;
 
-use super::davenport::{Davenport, from_davenport_fast, from_davenport_slow};
+use super::davenport::{
+    Davenport, from_davenport_fast, from_davenport_slow, to_davenport_fast, to_davenport_slow,
+};
 use super::{Mat3, Vec3};
 use crate::Real;
-use crate::simd::{Flat, Lane, blocks1, kernel, m9};
+use crate::simd::{CHUNK, Flat, Lane, blocks1, kernel, m9, mat3};
 
 /// [`super::from_davenport`] in this frame.
 struct FromDavenport<'a, T>(&'a Davenport<T>);
@@ -35,6 +37,43 @@ impl<T: Real> Lane<T, 3, 0, 0, 9> for FromDavenport<'_, T> {
     fn slow(&self, a: &[T; 3], _: &[T; 0], _: &[T; 0]) -> Result<[T; 9], Infallible> {
         Ok(m9(&from_davenport_slow(self.0, a)))
     }
+}
+
+/// [`super::to_davenport_locked`] in this frame: the angles and the lock flag (1 or 0).
+struct ToDavenport<'a, T>(&'a Davenport<T>);
+
+impl<T: Real> Lane<T, 9, 0, 0, 4> for ToDavenport<'_, T> {
+    type Error = Infallible;
+    #[inline(always)]
+    fn fast(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> ([T; 4], bool) {
+        let (a, ok) = to_davenport_fast(&mat3(m), self.0);
+        ([a[0], a[1], a[2], T::ZERO], ok)
+    }
+    fn slow(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> Result<[T; 4], Infallible> {
+        let (a, locked) = to_davenport_slow(&mat3(m), self.0);
+        Ok([a[0], a[1], a[2], if locked { T::ONE } else { T::ZERO }])
+    }
+}
+
+/// to_davenport by chunks: angles and flags into a buffer, then the angles out; whether any
+/// element was exactly at the lock.
+#[inline(always)]
+fn to_davenport_blocks<T: Real, const L: usize>(
+    frame: &Davenport<T>,
+    r: &[Mat3<T>],
+    out: &mut [Vec3<T>],
+) -> bool {
+    let mut buf = [[T::ZERO; 4]; CHUNK];
+    let mut locked = false;
+    for (r, out) in r.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
+        let buf = &mut buf[..r.len()];
+        blocks1::<T, _, L, 9, 4>(&ToDavenport(frame), r.flat(), buf);
+        for (o, b) in out.iter_mut().zip(buf.iter()) {
+            *o = [b[0], b[1], b[2]];
+            locked |= b[3] == T::ONE;
+        }
+    }
+    locked
 }
 
 #[inline(always)]
@@ -54,13 +93,21 @@ kernel! {
         lanes f32/f64: baseline 8/8, avx2 16/4, avx512 32/8,
 }
 
+kernel! {
+    /// `out[i] = to_davenport(r[i], frame)`; whether any element is exactly at the lock.
+    pub(crate) fn to_davenport_slice<T>(frame: &Davenport<T>, r: &[Mat3<T>],
+        out: &mut [Vec3<T>]) -> bool
+        = to_davenport_blocks in to_davenport_builds,
+        lanes f32/f64: baseline 8/4, avx2 16/8, avx512 32/16,
+}
+
 #[cfg(test)]
 mod tests {
     //! Every compiled build against the scalar functions, bitwise (see `kernels.rs`), on angle
     //! triples with ±0, ±π, subnormal, 2·SINCOS_MAX, huge, NaN and ±∞ lanes, for Euler frames
     //! of both orders and a general Davenport frame.
     use super::*;
-    use crate::simd::testing::{angles, assert_bitwise, lengths};
+    use crate::simd::testing::{angles, assert_bitwise, lengths, matrices};
 
     fn check_type<T: Real>() {
         let s = T::from_f64(0.5f64.sqrt());
@@ -83,7 +130,30 @@ mod tests {
                 .map(|i| [x[i], y[(i + 3) % n], z[(i + 5) % n]])
                 .collect();
             let mut m = vec![[[T::ZERO; 3]; 3]; n];
+            let r = matrices::<T>(n, n as u64 + 9, Some((n % 4) as u8));
+            // Rotations at and near the locks too: from_euler of the angles with the middle
+            // one replaced by the lock (0) or 1e-30 away from it.
+            let near: Vec<Vec3<T>> = a
+                .iter()
+                .enumerate()
+                .map(|(i, x)| [x[0], T::from_f64([0.0, 1e-30, 0.3][i % 3]), x[2]])
+                .collect();
+            let mut v = vec![[T::ZERO; 3]; n];
             for f in &frames {
+                let fast = (0..n).filter(|&i| to_davenport_fast(&r[i], f).1).count();
+                assert!(n < 64 || 2 * fast >= n, "n={n}");
+                let lock: Vec<Mat3<T>> = near
+                    .iter()
+                    .map(|x| super::super::from_davenport(f, x))
+                    .collect();
+                for m in [&r, &lock] {
+                    for (name, k) in to_davenport_builds::all::<T>() {
+                        let locked = k(f, m, &mut v);
+                        let want = |i: usize| super::super::to_davenport_locked(&m[i], f);
+                        assert_bitwise(&v, |i| want(i).0, &format!("to_davenport {name}"));
+                        assert_eq!(locked, (0..n).any(|i| want(i).1), "{name} n={n}");
+                    }
+                }
                 for (name, k) in from_davenport_builds::all::<T>() {
                     k(f, &a, &mut m);
                     let want = |i: usize| m9(&super::super::from_davenport(f, &a[i]));
