@@ -102,8 +102,9 @@ pub fn identity<T: Real>() -> Mat3<T> {
 /// (θ/|v|)·|v|, truncation < eps/10, exact to half an ulp for subnormal angles: the same
 /// formula as [`distance`] (`angle_fast` in its range — the polynomial atan, ≤ 2 ulp — and
 /// `angle_of_parts` with libm's atan2 elsewhere, so `magnitude(r) == distance(I, r)` bitwise).
-/// Accuracy: ≤ 2 eps relative from the smallest subnormal angle to exactly π (1.75 measured
-/// against the 50-digit oracle over 5k angles, 1.68 before the polynomial). Non-finite input
+/// Accuracy: ≤ 2 eps relative from the smallest subnormal angle to exactly π (against the
+/// 50-digit oracle: worst 1.75 above the series switch with the polynomial, 1.44 with libm;
+/// 1.68 below it). Non-finite input
 /// gives NaN. No validation; entries above `BIG` are scaled first (finite in, finite out).
 ///
 /// ```
@@ -166,8 +167,8 @@ pub fn minus<T: Real>(a: &Mat3<T>, b: &Mat3<T>) -> Vec3<T> {
 /// (finite moderate entries, q_w > 0, max|vᵢ| ≥ `SMALL`): what the vectorised batch kernel runs,
 /// so `batch::distance` is this function bitwise; libm's atan2 on the rest (half turns, tiny
 /// and subnormal angles, huge and non-finite entries). Measured against the 50-digit oracle
-/// (5k angles from 1e-5 to π and within 1e-7 of π): worst 1.75 eps f64 (libm: 1.68, the
-/// series' worst), 1.68 eps32.
+/// on 3.7k angles above the series switch (400 within 1e-7 … 0.1 of π): worst 1.75 eps f64
+/// (libm: 1.44), 1.48 eps32; below the switch (the series, unchanged) 1.68.
 ///
 /// ```
 /// use expcoords::so3::{distance, exp};
