@@ -14,9 +14,11 @@
 
 use super::jacobian::Which;
 use super::kernels_quat::{self, ToVector};
-use super::{Check, Error, Mat3, Vec3, kernels_group, kernels_jacobian};
+use super::{
+    Check, Error, Mat3, Vec3, kernels_distance, kernels_euler, kernels_group, kernels_jacobian,
+};
 use crate::Real;
-use crate::batch::{map, map2, same_len, try_map};
+use crate::batch::{map, same_len, try_map};
 
 /// [`super::hat`] of each vector.
 pub fn hat<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> {
@@ -132,6 +134,8 @@ pub fn unwrap<T: Real>(w: &mut [Vec3<T>], lane: usize) -> Result<(), Error<T>> {
 }
 
 /// [`super::equivalent`] of each pair.
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::equivalent`] of each pair.
 pub fn equivalent<T: Real>(
     w1: &[Vec3<T>],
     w2: &[Vec3<T>],
@@ -139,9 +143,7 @@ pub fn equivalent<T: Real>(
     tol: Option<T>,
 ) -> Result<(), Error<T>> {
     same_len3(w1, w2, out)?;
-    for ((o, a), b) in out.iter_mut().zip(w1).zip(w2) {
-        *o = super::equivalent(a, b, tol);
-    }
+    kernels_distance::equivalent_slice(w1, w2, out, tol);
     Ok(())
 }
 
@@ -285,8 +287,34 @@ pub fn minus<T: Real>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Vec3<T>]) -> Resu
 }
 
 /// [`super::distance`] of each pair.
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::distance`] of each pair.
 pub fn distance<T: Real>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [T]) -> Result<(), Error<T>> {
-    map2(a, b, out, super::distance)
+    same_len3(a, b, out)?;
+    kernels_distance::distance_slice(a, b, out);
+    Ok(())
+}
+
+/// [`super::approx_equal`] of each pair (`atol` `None`: [`super::approx_equal_tol`]).
+///
+/// ```
+/// use expcoords::so3::{self, batch};
+/// let a = [so3::exp(&[0.1f64, 0.2, 0.3]); 2];
+/// let b = [a[0], so3::exp(&[0.1, 0.2, 0.3 + 1e-6])];
+/// let mut out = [false; 2];
+/// batch::approx_equal(&a, &b, &mut out, None).unwrap();
+/// assert_eq!(out, [true, false]);
+/// ```
+pub fn approx_equal<T: Real>(
+    a: &[Mat3<T>],
+    b: &[Mat3<T>],
+    out: &mut [bool],
+    atol: Option<T>,
+) -> Result<(), Error<T>> {
+    same_len3(a, b, out)?;
+    let atol = atol.unwrap_or_else(super::approx_equal_tol);
+    kernels_distance::approx_equal_slice(a, b, out, atol);
+    Ok(())
 }
 
 /// [`super::slerp`] of each pair at the matching `t`.
@@ -341,23 +369,49 @@ pub fn quat_from_rotvec<T: Real>(
 }
 
 /// [`super::to_euler`] of each matrix (the frame of `seq` is built once).
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::to_euler`] of each element.
 pub fn to_euler<T: Real>(
     r: &[Mat3<T>],
     seq: super::EulerSeq,
     out: &mut [Vec3<T>],
 ) -> Result<(), Error<T>> {
-    let frame = seq.frame();
-    map(r, out, |m| super::to_davenport(m, &frame))
+    to_euler_locked(r, seq, out).map(drop)
+}
+
+/// [`super::to_euler_locked`] of each matrix: the angles, and whether any element is exactly
+/// at the gimbal lock.
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::to_euler_locked`] of each element.
+///
+/// ```
+/// use expcoords::so3::{self, batch, EulerSeq};
+/// let seq = EulerSeq::parse("ZYZ").unwrap();
+/// let r = [so3::from_euler(seq, &[0.3f64, 0.0, -0.7]), so3::exp(&[0.1, 0.2, 0.3])];
+/// let mut out = [[0.0; 3]; 2];
+/// assert!(batch::to_euler_locked(&r, seq, &mut out).unwrap());
+/// assert_eq!(out[1], so3::to_euler(&r[1], seq));
+/// ```
+pub fn to_euler_locked<T: Real>(
+    r: &[Mat3<T>],
+    seq: super::EulerSeq,
+    out: &mut [Vec3<T>],
+) -> Result<bool, Error<T>> {
+    same_len(r, out)?;
+    Ok(kernels_euler::to_davenport_slice(&seq.frame(), r, out))
 }
 
 /// [`super::from_euler`] of each angle triple.
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::from_euler`] of each triple.
 pub fn from_euler<T: Real>(
     seq: super::EulerSeq,
     angles: &[Vec3<T>],
     out: &mut [Mat3<T>],
 ) -> Result<(), Error<T>> {
-    let frame = seq.frame();
-    map(angles, out, |a| super::from_davenport(&frame, a))
+    same_len(angles, out)?;
+    kernels_euler::from_davenport_slice(&seq.frame(), angles, out);
+    Ok(())
 }
 
 /// [`super::to_mrp`] of each matrix.
