@@ -211,3 +211,22 @@ def test_threads_share_read_only_inputs():
     for (name, k), res in results.items():
         assert_same(res, serial[name], f"{name} in thread {k}")
     assert len(results) == 8 * len(jobs)
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32], ids=["f64", "f32"])
+def test_davenport_take_out(dtype):
+    # Not in the semantics table (the axes argument): out= filled, returned and checked here.
+    axes = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]], dtype=dtype)
+    angles = vectors(rng_for("davenport", dtype), (7,), dtype)
+    ref = so3.from_davenport(axes, "intrinsic", angles)
+    out = np.full((7, 3, 3), -7.0, dtype=dtype)
+    assert so3.from_davenport(axes, "intrinsic", angles, out=out) is out
+    assert_same(out, ref)
+    back = so3.to_davenport(ref, axes, "intrinsic")
+    out3 = np.full((7, 3), -7.0, dtype=dtype)
+    assert so3.to_davenport(ref, axes, "intrinsic", out=out3) is out3
+    assert_same(out3, back)
+    with pytest.raises(ValueError):
+        so3.to_davenport(ref, axes, "intrinsic", out=np.empty((7, 4), dtype=dtype))
+    with pytest.raises(TypeError):
+        so3.from_davenport(axes, "intrinsic", angles, out=np.empty((7, 3, 3), dtype=np.int64))

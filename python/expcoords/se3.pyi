@@ -446,6 +446,7 @@ def approx_equal(
     atol_translation: float | None = None,
     degrees: bool = False,
     check: _Check = "raise",
+    out: npt.NDArray[np.bool_] | None = None,
 ) -> np.bool_ | npt.NDArray[np.bool_]:
     """Whether rigid motions are equal within tolerances: rotation angle and translation distance.
 
@@ -470,6 +471,8 @@ def approx_equal(
         `atol` is in degrees.
     check : {"raise", "project", "none"}, default "raise"
         As for `log`: an element that is not a rigid motion raises ``ValueError``.
+    out : ndarray of bool, shape (broadcast batch shape), optional
+        Where to write the result.
 
     Returns
     -------

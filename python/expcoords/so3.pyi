@@ -513,7 +513,10 @@ def unwrap(w: _F32, axis: int = -2) -> _F32:
 @overload
 def unwrap(w: npt.ArrayLike, axis: int = -2) -> _Floats: ...
 def equivalent(
-    w1: npt.ArrayLike, w2: npt.ArrayLike, tol: float | None = None
+    w1: npt.ArrayLike,
+    w2: npt.ArrayLike,
+    tol: float | None = None,
+    out: npt.NDArray[np.bool_] | None = None,
 ) -> npt.NDArray[np.bool_]:
     """Whether two rotation vectors describe the same rotation.
 
@@ -536,6 +539,8 @@ def equivalent(
         Tolerance on the angle in radians. Default ``256·eps·max(1, |w1|, |w2|)`` per pair
         (eps of the computing dtype: 5.7e-14 rad for float64, 3.1e-5 rad for float32 at
         |w| <= 1): exp rounds θ = |w| by about eps·|w|, and the product adds a few eps.
+    out : ndarray of bool, shape (broadcast batch shape), optional
+        Where to write the result.
 
     Returns
     -------
@@ -1002,6 +1007,7 @@ def approx_equal(
     atol: float | None = None,
     degrees: bool = False,
     check: _Check = "raise",
+    out: npt.NDArray[np.bool_] | None = None,
 ) -> np.bool_ | npt.NDArray[np.bool_]:
     """Whether rotation matrices are equal within an angle: ``distance(R1, R2) <= atol``.
 
@@ -1022,6 +1028,8 @@ def approx_equal(
         `atol` is in degrees (as in scipy).
     check : {"raise", "project", "none"}, default "raise"
         As for `minus`: a matrix that is not a rotation raises ``ValueError``.
+    out : ndarray of bool, shape (broadcast batch shape), optional
+        Where to write the result.
 
     Returns
     -------
@@ -1311,7 +1319,13 @@ def mean(
     array([0. , 0. , 0.2])
     """
 
-def to_euler(R: npt.ArrayLike, seq: str, degrees: bool = False, check: _Check = "raise") -> _Floats:
+def to_euler(
+    R: npt.ArrayLike,
+    seq: str,
+    degrees: bool = False,
+    check: _Check = "raise",
+    out: _Floats | None = None,
+) -> _Floats:
     """Euler angles of rotation matrices for any of the 12 sequences, intrinsic or extrinsic.
 
     `seq` is spelled as in scipy: upper case is intrinsic (``"ZYX"``: R = Rz(a) Ry(b) Rx(c),
@@ -1337,6 +1351,8 @@ def to_euler(R: npt.ArrayLike, seq: str, degrees: bool = False, check: _Check = 
         Return degrees instead of radians.
     check : {"raise", "project", "none"}, default "raise"
         As for `log`.
+    out : ndarray, shape (..., 3), optional
+        Where to write the result (same dtype as the computation).
 
     Returns
     -------
@@ -1355,7 +1371,9 @@ def to_euler(R: npt.ArrayLike, seq: str, degrees: bool = False, check: _Check = 
     True
     """
 
-def from_euler(seq: str, angles: npt.ArrayLike, degrees: bool = False) -> _Floats:
+def from_euler(
+    seq: str, angles: npt.ArrayLike, degrees: bool = False, out: _Floats | None = None
+) -> _Floats:
     """Rotation matrices of Euler angles for any of the 12 sequences, intrinsic or extrinsic.
 
     The product of the three elementary quaternions, then its matrix (orthogonal to a few
@@ -1369,6 +1387,8 @@ def from_euler(seq: str, angles: npt.ArrayLike, degrees: bool = False) -> _Float
         Angles in the order of `seq`.
     degrees : bool, default False
         `angles` are in degrees.
+    out : ndarray, shape (..., 3, 3), optional
+        Where to write the result (same dtype as the computation).
 
     Returns
     -------
@@ -1729,6 +1749,7 @@ def from_davenport(
     order: Literal["extrinsic", "intrinsic", "e", "i"],
     angles: npt.ArrayLike,
     degrees: bool = False,
+    out: _Floats | None = None,
 ) -> _Floats:
     """Rotation matrices of Davenport angles about 1 to 3 axes (scipy's ``Rotation.from_davenport``).
 
@@ -1748,6 +1769,8 @@ def from_davenport(
         Angles in the order of `axes`; a single axis of shape (3,) also takes scalar angles.
     degrees : bool, default False
         `angles` are in degrees.
+    out : ndarray, shape (..., 3, 3), optional
+        Where to write the result (same dtype as the computation).
 
     Returns
     -------
@@ -1775,6 +1798,7 @@ def to_davenport(
     order: Literal["extrinsic", "intrinsic", "e", "i"],
     degrees: bool = False,
     check: _Check = "raise",
+    out: _Floats | None = None,
 ) -> _Floats:
     """Davenport angles of rotation matrices about three axes (scipy's ``Rotation.as_davenport``).
 
@@ -1801,6 +1825,8 @@ def to_davenport(
         Return degrees instead of radians.
     check : {"raise", "project", "none"}, default "raise"
         As for `log`.
+    out : ndarray, shape (..., 3), optional
+        Where to write the result (same dtype as the computation).
 
     Returns
     -------

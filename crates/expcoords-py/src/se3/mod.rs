@@ -335,6 +335,8 @@ binding! {
     ///     `atol` is in degrees.
     /// check : {"raise", "project", "none"}, default "raise"
     ///     As for `log`: an element that is not a rigid motion raises ``ValueError``.
+    /// out : ndarray of bool, shape (broadcast batch shape), optional
+    ///     Where to write the result.
     ///
     /// Returns
     /// -------
@@ -359,7 +361,7 @@ binding! {
         atol_translation: Option<f64> = None => AtolTranslation,
         degrees: bool = false,
         check: &str = "raise" => Mode
-    ) -> Result<bool> {
+    ) -> Result<bool>, out {
         let atol = atol.map(|a| T::from_f64(if degrees { a.to_radians() } else { a }));
         let g1 = se3::validated(g1, check.get())?;
         let g2 = se3::validated(g2, check.get()).at("g2")?;

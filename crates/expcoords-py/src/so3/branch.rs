@@ -299,6 +299,8 @@ binding! {
     ///     Tolerance on the angle in radians. Default ``256·eps·max(1, |w1|, |w2|)`` per pair
     ///     (eps of the computing dtype: 5.7e-14 rad for float64, 3.1e-5 rad for float32 at
     ///     |w| <= 1): exp rounds θ = |w| by about eps·|w|, and the product adds a few eps.
+    /// out : ndarray of bool, shape (broadcast batch shape), optional
+    ///     Where to write the result.
     ///
     /// Returns
     /// -------
@@ -313,7 +315,7 @@ binding! {
     /// array([ True, False])
     /// >>> so3.equivalent([np.pi, 0.0, 0.0], [-np.pi, 0.0, 0.0])
     /// np.True_
-    fn equivalent(w1: Vec3<T>, w2: Vec3<T>; tol: Option<f64> = None) -> bool {
+    fn equivalent(w1: Vec3<T>, w2: Vec3<T>; tol: Option<f64> = None) -> bool, out {
         so3::equivalent(w1, w2, tol.map(T::from_f64))
     } kernel |a, b, o| so3::batch::equivalent(a, b, o, tol.map(T::from_f64))
 }

@@ -101,6 +101,8 @@ fn frames<T: Float>(
 ///     Angles in the order of `axes`; a single axis of shape (3,) also takes scalar angles.
 /// degrees : bool, default False
 ///     `angles` are in degrees.
+/// out : ndarray, shape (..., 3, 3), optional
+///     Where to write the result (same dtype as the computation).
 ///
 /// Returns
 /// -------
@@ -121,13 +123,14 @@ fn frames<T: Float>(
 ///        [ 1.,  0.,  0.],
 ///        [ 0.,  0.,  1.]])
 #[pyfunction]
-#[pyo3(signature = (axes, order, angles, degrees=false))]
+#[pyo3(signature = (axes, order, angles, degrees=false, out=None))]
 fn from_davenport<'py>(
     py: Python<'py>,
     axes: &Bound<'py, PyAny>,
     order: &str,
     angles: &Bound<'py, PyAny>,
     degrees: bool,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     fn go<'py, T: Float>(
         py: Python<'py>,
@@ -135,6 +138,7 @@ fn from_davenport<'py>(
         an: &Bound<'py, PyArrayDyn<T>>,
         extrinsic: bool,
         degrees: bool,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let (ax, an) = (Arg::new(ax, "axes"), Arg::new(an, "angles"));
         let shape = ax.shape();
@@ -159,7 +163,7 @@ fn from_davenport<'py>(
         let frames = frames(ax.flat(), k, ab, extrinsic)?;
         let angles = an.flat();
         let scale = if degrees { radian::<T>() } else { T::ONE };
-        batch.map(py, None, |[i, j]| {
+        batch.map(py, out, |[i, j]| {
             let mut a = [T::ZERO; 3];
             for (x, y) in a.iter_mut().zip(&angles[j * k..(j + 1) * k]) {
                 *x = *y * scale;
@@ -169,8 +173,8 @@ fn from_davenport<'py>(
     }
     let extrinsic = AxesOrder::parse(order)?;
     match promote([(axes, "axes"), (angles, "angles")])? {
-        Floats::F64([a, b]) => go(py, &a, &b, extrinsic, degrees),
-        Floats::F32([a, b]) => go(py, &a, &b, extrinsic, degrees),
+        Floats::F64([a, b]) => go(py, &a, &b, extrinsic, degrees, out),
+        Floats::F32([a, b]) => go(py, &a, &b, extrinsic, degrees, out),
     }
 }
 
@@ -199,6 +203,8 @@ fn from_davenport<'py>(
 ///     Return degrees instead of radians.
 /// check : {"raise", "project", "none"}, default "raise"
 ///     As for `log`.
+/// out : ndarray, shape (..., 3), optional
+///     Where to write the result (same dtype as the computation).
 ///
 /// Returns
 /// -------
@@ -214,7 +220,7 @@ fn from_davenport<'py>(
 /// >>> np.round(so3.to_davenport(R, axes, "e"), 12)
 /// array([ 0.1, -0.2,  0.3])
 #[pyfunction]
-#[pyo3(signature = (R, axes, order, degrees=false, check="raise"))]
+#[pyo3(signature = (R, axes, order, degrees=false, check="raise", out=None))]
 #[allow(non_snake_case)]
 fn to_davenport<'py>(
     py: Python<'py>,
@@ -223,6 +229,7 @@ fn to_davenport<'py>(
     order: &str,
     degrees: bool,
     check: &str,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     fn go<'py, T: Float>(
         py: Python<'py>,
@@ -231,6 +238,7 @@ fn to_davenport<'py>(
         extrinsic: bool,
         degrees: bool,
         check: Mode,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let (r, ax) = (Arg::new(r, "R"), Arg::new(ax, "axes"));
         let batch = Batch::of([(r.shape(), "R", &[3, 3]), (ax.shape(), "axes", &[3, 3])])?;
@@ -239,7 +247,7 @@ fn to_davenport<'py>(
         let rs = r.elems::<Mat3<T>>();
         let scale = if degrees { degree::<T>() } else { T::ONE };
         let locked = AtomicBool::new(false);
-        let out = batch.map(py, None, |[i, j]| {
+        let out = batch.map(py, out, |[i, j]| {
             let m = so3::validated(&rs[i], check.get())?;
             let (a, lock) = so3::to_davenport_locked(&m, &frames[j]);
             if lock {
@@ -252,8 +260,8 @@ fn to_davenport<'py>(
     }
     let (extrinsic, check) = (AxesOrder::parse(order)?, Mode::parse(check)?);
     match promote([(R, "R"), (axes, "axes")])? {
-        Floats::F64([a, b]) => go(py, &a, &b, extrinsic, degrees, check),
-        Floats::F32([a, b]) => go(py, &a, &b, extrinsic, degrees, check),
+        Floats::F64([a, b]) => go(py, &a, &b, extrinsic, degrees, check, out),
+        Floats::F32([a, b]) => go(py, &a, &b, extrinsic, degrees, check, out),
     }
 }
 

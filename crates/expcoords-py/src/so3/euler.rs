@@ -39,6 +39,8 @@ use crate::options::Seq;
 ///     Return degrees instead of radians.
 /// check : {"raise", "project", "none"}, default "raise"
 ///     As for `log`.
+/// out : ndarray, shape (..., 3), optional
+///     Where to write the result (same dtype as the computation).
 ///
 /// Returns
 /// -------
@@ -56,7 +58,7 @@ use crate::options::Seq;
 /// >>> bool(np.allclose(so3.to_euler(R, "ZYX"), [0.3, np.pi / 2 - 1e-9, 0.1], atol=1e-6))
 /// True
 #[pyfunction]
-#[pyo3(signature = (R, seq, degrees=false, check="raise"))]
+#[pyo3(signature = (R, seq, degrees=false, check="raise", out=None))]
 #[allow(non_snake_case)]
 fn to_euler<'py>(
     py: Python<'py>,
@@ -64,6 +66,7 @@ fn to_euler<'py>(
     seq: &str,
     degrees: bool,
     check: &str,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     // Issues a warning after the loop: written out.
     fn go<'py, T: Float>(
@@ -72,6 +75,7 @@ fn to_euler<'py>(
         seq: EulerSeq,
         degrees: bool,
         check: Mode,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let r = Arg::new(r, "R");
         let batch = Batch::of([(r.shape(), "R", &[3, 3])])?;
@@ -110,14 +114,14 @@ fn to_euler<'py>(
             }
             Ok(())
         };
-        let out = batch.run(py, None, each, run)?;
+        let out = batch.run(py, out, each, run)?;
         warn_if_locked(py, &locked)?;
         Ok(out)
     }
     let (seq, check) = (Seq::parse(seq)?, Mode::parse(check)?);
     match promote([(R, "R")])? {
-        Floats::F64([a]) => go(py, &a, seq, degrees, check),
-        Floats::F32([a]) => go(py, &a, seq, degrees, check),
+        Floats::F64([a]) => go(py, &a, seq, degrees, check, out),
+        Floats::F32([a]) => go(py, &a, seq, degrees, check, out),
     }
 }
 
@@ -134,6 +138,8 @@ fn to_euler<'py>(
 ///     Angles in the order of `seq`.
 /// degrees : bool, default False
 ///     `angles` are in degrees.
+/// out : ndarray, shape (..., 3, 3), optional
+///     Where to write the result (same dtype as the computation).
 ///
 /// Returns
 /// -------
@@ -149,12 +155,13 @@ fn to_euler<'py>(
 ///        [ 0.,  0., -1.],
 ///        [ 0.,  1.,  0.]])
 #[pyfunction]
-#[pyo3(signature = (seq, angles, degrees=false))]
+#[pyo3(signature = (seq, angles, degrees=false, out=None))]
 fn from_euler<'py>(
     py: Python<'py>,
     seq: &str,
     angles: &Bound<'py, PyAny>,
     degrees: bool,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     // The option comes before the array (scipy's order): written out.
     fn go<'py, T: Float>(
@@ -162,6 +169,7 @@ fn from_euler<'py>(
         a: &Bound<'py, PyArrayDyn<T>>,
         seq: EulerSeq,
         degrees: bool,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let a = Arg::new(a, "angles");
         let batch = Batch::of([(a.shape(), "angles", &[3])])?;
@@ -184,12 +192,12 @@ fn from_euler<'py>(
             }
             Ok(())
         };
-        batch.run(py, None, each, run)
+        batch.run(py, out, each, run)
     }
     let seq = Seq::parse(seq)?;
     match promote([(angles, "angles")])? {
-        Floats::F64([a]) => go(py, &a, seq, degrees),
-        Floats::F32([a]) => go(py, &a, seq, degrees),
+        Floats::F64([a]) => go(py, &a, seq, degrees, out),
+        Floats::F32([a]) => go(py, &a, seq, degrees, out),
     }
 }
 

@@ -297,6 +297,8 @@ binding! {
     ///     `atol` is in degrees (as in scipy).
     /// check : {"raise", "project", "none"}, default "raise"
     ///     As for `minus`: a matrix that is not a rotation raises ``ValueError``.
+    /// out : ndarray of bool, shape (broadcast batch shape), optional
+    ///     Where to write the result.
     ///
     /// Returns
     /// -------
@@ -320,7 +322,7 @@ binding! {
         atol: Option<f64> = None => Atol,
         degrees: bool = false,
         check: &str = "raise" => Mode
-    ) -> Result<bool> {
+    ) -> Result<bool>, out {
         let atol = atol.map(|a| T::from_f64(if degrees { a.to_radians() } else { a }));
         let r1 = so3::validated(R1, check.get())?;
         so3::approx_equal(&r1, &so3::validated(R2, check.get()).at("R2")?, atol)
