@@ -257,28 +257,30 @@ const PINNED_BITS: [([u64; 9], [u64; 9]); 3] = [
 ];
 
 /// [`hashes`] as the code before the near-MAX fix computed them (`print_hashes` on that code),
-/// re-pinned with the polynomial coefficients of #18.
+/// re-pinned with the polynomial coefficients of #18, and again when the SE(3) Jacobians'
+/// fast path took sin/cos of θ/2 from the polynomials (rounding-level; the oracle tests'
+/// bounds unchanged and met).
 const HASHES_F64: [u64; 9] = [
-    0x4ffefb63afc6563e,
-    0x1981552adff2599a,
-    0xe05c8e36f5be99ce,
+    0xc8b09746bc034c4d,
+    0xf15f225b64a7e9ed,
+    0xf520a1474a90f935,
     0xdfb6962f31b7edd5,
     0x1b0b340707082385,
     0xc4ab7b984ceb81fd,
     0x3ebba0772b89c05d,
-    0x020dff53dddeefd2,
-    0x7a5c1671fe2fbec2,
+    0xbc25c478cb662fd9,
+    0x3d057120fcaeb543,
 ];
 const HASHES_F32: [u64; 9] = [
-    0x4552803e8ac8fe4a,
-    0xb9c078e320886692,
-    0xa38efff5fa87d9f0,
+    0xc0d6ab68d08e39b9,
+    0x6017e6dd12eff28d,
+    0xefc944152642f8cb,
     0x66eb90ce64723038,
     0x0de40764200547bd,
     0x359b47edc6dbfc7a,
     0x93230c673635816f,
-    0x3672b8ce291b8893,
-    0x7a95829382a8a3cc,
+    0xf01ea01711c77f68,
+    0xf005983aa7d99561,
 ];
 
 // The hashes were recorded with std's sin/cos/atan2; `libm`'s differ in last bits.

@@ -35,7 +35,7 @@ binding! {
     ///        [-1. ,  0.5,  0. ]])
     fn left_jacobian(xi: Twist<T>) -> Mat6<T>, out {
         se3::left_jacobian(xi)
-    }
+    } kernel |xi, o| se3::batch::left_jacobian(xi, o)
 }
 
 binding! {
@@ -63,7 +63,7 @@ binding! {
     /// True
     fn right_jacobian(xi: Twist<T>) -> Mat6<T>, out {
         se3::right_jacobian(xi)
-    }
+    } kernel |xi, o| se3::batch::right_jacobian(xi, o)
 }
 
 binding! {
@@ -92,7 +92,7 @@ binding! {
     /// True
     fn left_jacobian_inv(xi: Twist<T>) -> Mat6<T>, out {
         se3::left_jacobian_inv(xi)
-    }
+    } kernel |xi, o| se3::batch::left_jacobian_inv(xi, o)
 }
 
 binding! {
@@ -120,7 +120,7 @@ binding! {
     /// True
     fn right_jacobian_inv(xi: Twist<T>) -> Mat6<T>, out {
         se3::right_jacobian_inv(xi)
-    }
+    } kernel |xi, o| se3::batch::right_jacobian_inv(xi, o)
 }
 
 binding! {

@@ -12,9 +12,10 @@
 //! assert_eq!(back[0], se3::log_checked(&g[0], 1e-5).unwrap());
 //! ```
 
-use super::{Invalid, Mat4, Mat6, Twist, kernels};
-use crate::batch::{map, same_len, try_map};
+use super::{Invalid, Mat4, Mat6, Twist, kernels, kernels_jacobian};
+use crate::batch::{same_len, try_map};
 use crate::so3::Vec3;
+use crate::so3::jacobian::Which;
 use crate::{Check, Real};
 
 /// Why a batch call failed: the slices differ in length, or an element is not a rigid motion.
@@ -73,14 +74,31 @@ pub fn adjoint<T: Real>(g: &[Mat4<T>], out: &mut [Mat6<T>]) -> Result<(), Error<
     Ok(())
 }
 
+/// `which` of each twist, by the vectorised kernel.
+fn jacobian<T: Real>(xi: &[Twist<T>], out: &mut [Mat6<T>], which: Which) -> Result<(), Error<T>> {
+    same_len(xi, out)?;
+    kernels_jacobian::matrix_slice(xi, out, which);
+    Ok(())
+}
+
 /// [`super::left_jacobian`] of each twist.
 pub fn left_jacobian<T: Real>(xi: &[Twist<T>], out: &mut [Mat6<T>]) -> Result<(), Error<T>> {
-    map(xi, out, super::left_jacobian)
+    jacobian(xi, out, Which::Left)
 }
 
 /// [`super::right_jacobian`] of each twist.
 pub fn right_jacobian<T: Real>(xi: &[Twist<T>], out: &mut [Mat6<T>]) -> Result<(), Error<T>> {
-    map(xi, out, super::right_jacobian)
+    jacobian(xi, out, Which::Right)
+}
+
+/// [`super::left_jacobian_inv`] of each twist.
+pub fn left_jacobian_inv<T: Real>(xi: &[Twist<T>], out: &mut [Mat6<T>]) -> Result<(), Error<T>> {
+    jacobian(xi, out, Which::LeftInv)
+}
+
+/// [`super::right_jacobian_inv`] of each twist.
+pub fn right_jacobian_inv<T: Real>(xi: &[Twist<T>], out: &mut [Mat6<T>]) -> Result<(), Error<T>> {
+    jacobian(xi, out, Which::RightInv)
 }
 
 #[cfg(test)]

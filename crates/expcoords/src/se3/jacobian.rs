@@ -29,6 +29,17 @@
 //! * For θ ≥ 2.5 the products use the unit axis u = ω/θ and the scaled coefficients c₁θ, c₁θ²,
 //!   c₂θ², c₃θ³ (each written without θ², e.g. c₂θ² = ½ + (cos θ − 1)/θ/θ), so that nothing
 //!   overflows for huge ω.
+//! * sin θ and cos θ: where θ is in SO(3)'s fast range (1e-4 ≤ θ ≤ 2·SINCOS_MAX, f32 from
+//!   1e-2; see `so3/exp.rs`), sin θ = 2·sin(θ/2)·cos(θ/2) and cos θ − 1 = −2·sin²(θ/2) from the
+//!   vectorised polynomial sin/cos of θ/2 (`poly.rs`, within 2 ulp), as the SO(3) Jacobians'
+//!   own fast path (so c₁ is their C bitwise); libm elsewhere. Measured against the oracle
+//!   (tests/test_se3_jacobian.py, test_se3_coupling.py) this moved the worst errors by at most
+//!   ±0.5 eps at the switch points, within the unchanged bounds.
+//!
+//! Each Jacobian runs that fast path (`matrix_fast`, branch-free: both coefficient forms are
+//! computed and one selected) and the general route only for the elements it rejects (tiny,
+//! huge or non-finite ω, non-finite v, an overflowed block), so the batch kernels
+//! (`se3/kernels_jacobian.rs`) are bitwise the single-element functions.
 //!
 //! The ends of the finite range (|ω| > MAX, |v| near MAX, θ²|v| > MAX in −J_l⁻¹QJ_l⁻¹, and
 //! θ ≥ 1/eps for the inverses) are handled in `se3/overflow.rs` by exact power-of-two rescaling
@@ -41,6 +52,9 @@
 
 use super::{Mat6, Twist, overflow};
 use crate::linalg::{finite, matmul};
+use crate::simd::all_finite;
+use crate::so3::jacobian::Which;
+use crate::so3::jacobian_coefficients::{self, Fast};
 use crate::so3::{self, Mat3, Vec3, norm3};
 use crate::{Real, poly};
 
@@ -111,41 +125,85 @@ pub fn coupling<T: Real>(xi: &Twist<T>) -> Mat3<T> {
 }
 
 /// The axis matrix U and the coefficients (a₁, a₂, b, d) of [`products`]: U = hat(ω) below
-/// θ = 2.5, the unit axis above. Finite for every finite ω, |ω| > MAX included.
+/// θ = 2.5, the unit axis above. Finite for every finite ω, |ω| > MAX included. In SO(3)'s
+/// fast range (θ from 1e-4, f32 1e-2, to 2·SINCOS_MAX) these are [`coefficients_fast`]'s.
 #[inline(always)]
 fn coefficients<T: Real>(w: &Vec3<T>) -> (Vec3<T>, T, T, T, T) {
+    let (f, fast) = jacobian_coefficients::fast(w);
+    if fast {
+        return coefficients_fast(w, &f);
+    }
     let t = norm3(w);
     if !t.is_finite() {
         return overflow::coefficients_beyond_max(w);
     }
     if t >= T::from_f64(C23_SERIES_MAX) {
         let (s, c) = t.sin_cos();
-        let a = s / t;
-        let u = [w[0] / t, w[1] / t, w[2] / t];
-        let c1t = (T::ONE - a) / t; // c₁θ
-        let c1t2 = T::ONE - a; // c₁θ²
-        let c2t2 = T::HALF + (c - T::ONE) / t / t; // c₂θ²
-        // c₃θ³; 2θ overflows above MAX/2, where (…/θ)/2 is the same number (or its subnormal)
-        let x = T::TWO + c - T::from_f64(3.0) * a;
-        let two_t = T::TWO * t;
-        let c3t3 = if two_t.is_finite() {
-            x / two_t
-        } else {
-            x / t * T::HALF
-        };
-        (u, c1t, c1t2, c2t2, c3t3)
+        unit_axis(w, t, s, c, c - T::ONE)
     } else {
         let x = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
         let c1 = so3::jacobian_coefficients::c_coefficient(t, x, t.sin_cos().0);
-        let n = if T::IS_F64 {
-            C2_TAYLOR.len()
-        } else {
-            C23_TERMS_F32
-        };
-        let c2 = poly::series(x, &C2_TAYLOR, n);
-        let c3 = poly::series(x, &C3_TAYLOR, n);
+        let (c2, c3) = series23(x);
         (*w, c1, c1, c2, c3)
     }
+}
+
+/// [`coefficients`] where θ is in SO(3)'s fast range (`f` from its fast geometry: sin θ =
+/// 2·sin(θ/2)·cos(θ/2) and cos θ − 1 = −2·sin²(θ/2) from the polynomial sin/cos of θ/2, as
+/// the SO(3) Jacobians' own fast path; c₁ is their C, bitwise). Branch-free: both forms are
+/// computed and one is selected, so the batch kernels' loop over it vectorises.
+#[inline(always)]
+pub(crate) fn coefficients_fast<T: Real>(w: &Vec3<T>, f: &Fast<T>) -> (Vec3<T>, T, T, T, T) {
+    let (t, x) = (f.t, f.n2);
+    let c1 = f.c();
+    let (c2, c3) = series23(x);
+    let s = T::TWO * f.sh * f.ch;
+    let cm1 = -(T::TWO * (f.sh * f.sh));
+    let (u, c1t, c1t2, c2t2, c3t3) = unit_axis(w, t, s, T::ONE + cm1, cm1);
+    let big = t >= T::from_f64(C23_SERIES_MAX);
+    let pick = |a: T, b: T| if big { a } else { b };
+    (
+        [pick(u[0], w[0]), pick(u[1], w[1]), pick(u[2], w[2])],
+        pick(c1t, c1),
+        pick(c1t2, c1),
+        pick(c2t2, c2),
+        pick(c3t3, c3),
+    )
+}
+
+/// c₂ and c₃ by their Taylor series in x = θ² (below θ = 2.5).
+#[inline(always)]
+fn series23<T: Real>(x: T) -> (T, T) {
+    let n = if T::IS_F64 {
+        C2_TAYLOR.len()
+    } else {
+        C23_TERMS_F32
+    };
+    (
+        poly::series(x, &C2_TAYLOR, n),
+        poly::series(x, &C3_TAYLOR, n),
+    )
+}
+
+/// The unit-axis form for θ ≥ 2.5 from θ = `t` (finite), `s` = sin θ, `c` = cos θ and
+/// `cm1` = cos θ − 1:
+/// u = ω/θ and the scaled coefficients c₁θ, c₁θ², c₂θ², c₃θ³, each written without θ².
+#[inline(always)]
+fn unit_axis<T: Real>(w: &Vec3<T>, t: T, s: T, c: T, cm1: T) -> (Vec3<T>, T, T, T, T) {
+    let a = s / t;
+    let u = [w[0] / t, w[1] / t, w[2] / t];
+    let c1t = (T::ONE - a) / t; // c₁θ
+    let c1t2 = T::ONE - a; // c₁θ²
+    let c2t2 = T::HALF + cm1 / t / t; // c₂θ²
+    // c₃θ³; 2θ overflows above MAX/2, where (…/θ)/2 is the same number (or its subnormal)
+    let x = T::TWO + c - T::from_f64(3.0) * a;
+    let two_t = T::TWO * t;
+    let c3t3 = if two_t.is_finite() {
+        x / two_t
+    } else {
+        x / t * T::HALF
+    };
+    (u, c1t, c1t2, c2t2, c3t3)
 }
 
 /// Q = ½V + a₁(UV + VU) + (a₂ − 3b)·UVU + b(U²V + VU²) + d(UVU² + U²VU) (the module docs'
@@ -194,6 +252,89 @@ fn neg<T: Real>(xi: &Twist<T>) -> Twist<T> {
     [-xi[0], -xi[1], -xi[2], -xi[3], -xi[4], -xi[5]]
 }
 
+/// −J·Q·J, the top-right block of the inverses (J = J_l⁻¹(ω)), multiplied out.
+#[inline(always)]
+fn neg_product<T: Real>(ji: &Mat3<T>, q: &Mat3<T>) -> Mat3<T> {
+    matmul(&matmul(ji, q), ji).map(|r| r.map(|x| -x))
+}
+
+/// The SE(3) Jacobian `which` of ξ on the fast path (the batch kernels' lane function), and
+/// whether that applies: ω in SO(3)'s fast range (the diagonal blocks are the SO(3) Jacobians'
+/// fast path, Q's coefficients [`coefficients_fast`]) and a finite top-right block, which a
+/// non-finite v, |v| near MAX or θ²|v| above MAX cannot give. Branch-free. There θ < 1/eps,
+/// so the inverses' block is the product (see [`left_jacobian_inv`]).
+#[inline(always)]
+pub(crate) fn matrix_fast<T: Real>(xi: &Twist<T>, which: Which) -> (Mat6<T>, bool) {
+    // J_r(ξ) = J_l(−ξ), J_r⁻¹(ξ) = J_l⁻¹(−ξ).
+    let xi = match which {
+        Which::Left | Which::LeftInv => *xi,
+        Which::Right | Which::RightInv => neg(xi),
+    };
+    let (v, w) = ([xi[0], xi[1], xi[2]], [xi[3], xi[4], xi[5]]);
+    let (f, good) = jacobian_coefficients::fast(&w);
+    let q = products(&coefficients_fast(&w, &f), &v);
+    let good = good & all_finite(q.as_flattened());
+    match which {
+        Which::Left | Which::Right => {
+            let (j, _) = so3::jacobian::matrix_fast(&w, Which::Left);
+            (block(&j, &q), good)
+        }
+        Which::LeftInv | Which::RightInv => {
+            let (ji, _) = so3::jacobian::matrix_fast(&w, Which::LeftInv);
+            let p = neg_product(&ji, &q);
+            (block(&ji, &p), good & all_finite(p.as_flattened()))
+        }
+    }
+}
+
+/// The SE(3) Jacobian `which` of ξ off the fast path (the batch kernels' fix-up): tiny, huge
+/// or non-finite ω, a non-finite v, and blocks that overflowed.
+#[cold]
+pub(crate) fn matrix_slow<T: Real>(xi: &Twist<T>, which: Which) -> Mat6<T> {
+    match which {
+        Which::Left => left_general(xi),
+        Which::Right => left_general(&neg(xi)),
+        Which::LeftInv => left_inv_general(xi),
+        Which::RightInv => left_inv_general(&neg(xi)),
+    }
+}
+
+#[inline(always)]
+fn matrix<T: Real>(xi: &Twist<T>, which: Which) -> Mat6<T> {
+    let (m, good) = matrix_fast(xi, which);
+    if good { m } else { matrix_slow(xi, which) }
+}
+
+/// J_l by its blocks (bitwise [`matrix_fast`] where that applies: the blocks run their own
+/// fast paths first).
+fn left_general<T: Real>(xi: &Twist<T>) -> Mat6<T> {
+    if !finite(xi) {
+        return [[T::NAN; 6]; 6];
+    }
+    block(&so3::left_jacobian(&[xi[3], xi[4], xi[5]]), &coupling(xi))
+}
+
+/// J_l⁻¹ by its blocks, with the closed form and the overflow handling of `overflow.rs`.
+fn left_inv_general<T: Real>(xi: &Twist<T>) -> Mat6<T> {
+    if !finite(xi) {
+        return [[T::NAN; 6]; 6];
+    }
+    let w = [xi[3], xi[4], xi[5]];
+    let ji = so3::left_jacobian_inv(&w);
+    if norm3(&w) >= T::ONE / T::EPS {
+        // The product's O(θ²|v|) intermediates leave it ≈ 0.2·θ·eps relative error: from
+        // θ = 1/eps on not one digit, so the closed form (no θ² intermediates) instead.
+        return block(&ji, &overflow::inverse_block_closed(xi));
+    }
+    let p = neg_product(&ji, &coupling(xi));
+    if finite(&p) {
+        return block(&ji, &p);
+    }
+    // |v| near MAX, or θ²|v| above MAX, overflowed in the product: from the rescaled product
+    // or the closed form (module docs).
+    block(&ji, &overflow::inverse_block(p, xi, &ji, coupling))
+}
+
 /// The left Jacobian of SE(3), `[[J_l(ω), Q(v, ω)], [0, J_l(ω)]]` in the (v, ω) order, so that
 /// `exp(ξ + δ) ≈ exp(J_l(ξ)·δ)·exp(ξ)` (Solà et al. eq. 179; Barfoot eq. 7.85).
 ///
@@ -206,10 +347,7 @@ fn neg<T: Real>(xi: &Twist<T>) -> Twist<T> {
 /// assert!((0..6).all(|i| (0..6).all(|k| j[i][k] == if i == k { 1.0 } else { 0.0 })));
 /// ```
 pub fn left_jacobian<T: Real>(xi: &Twist<T>) -> Mat6<T> {
-    if !finite(xi) {
-        return [[T::NAN; 6]; 6];
-    }
-    block(&so3::left_jacobian(&[xi[3], xi[4], xi[5]]), &coupling(xi))
+    matrix(xi, Which::Left)
 }
 
 /// The right Jacobian of SE(3), `J_r(ξ) = J_l(−ξ)`, so that `exp(ξ + δ) ≈ exp(ξ)·exp(J_r(ξ)·δ)`.
@@ -241,23 +379,7 @@ pub fn right_jacobian<T: Real>(xi: &Twist<T>) -> Mat6<T> {
 /// assert!((e - 1.0).abs() < 1e-15);
 /// ```
 pub fn left_jacobian_inv<T: Real>(xi: &Twist<T>) -> Mat6<T> {
-    if !finite(xi) {
-        return [[T::NAN; 6]; 6];
-    }
-    let w = [xi[3], xi[4], xi[5]];
-    let ji = so3::left_jacobian_inv(&w);
-    if norm3(&w) >= T::ONE / T::EPS {
-        // The product's O(θ²|v|) intermediates leave it ≈ 0.2·θ·eps relative error: from
-        // θ = 1/eps on not one digit, so the closed form (no θ² intermediates) instead.
-        return block(&ji, &overflow::inverse_block_closed(xi));
-    }
-    let p = matmul(&matmul(&ji, &coupling(xi)), &ji).map(|r| r.map(|x| -x));
-    if finite(&p) {
-        return block(&ji, &p);
-    }
-    // |v| near MAX, or θ²|v| above MAX, overflowed in the product: from the rescaled product
-    // or the closed form (module docs).
-    block(&ji, &overflow::inverse_block(p, xi, &ji, coupling))
+    matrix(xi, Which::LeftInv)
 }
 
 /// The inverse of the right Jacobian, `J_r⁻¹(ξ) = J_l⁻¹(−ξ)`:

@@ -22,6 +22,7 @@ mod convert;
 mod group_ops;
 mod jacobian;
 mod kernels;
+mod kernels_jacobian;
 mod overflow;
 mod screw;
 mod validate;

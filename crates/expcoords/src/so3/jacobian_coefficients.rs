@@ -74,15 +74,15 @@ pub(crate) fn d_polynomial<T: Real>(x: T) -> T {
 #[derive(Clone, Copy)]
 pub(crate) struct Fast<T> {
     /// |w|².
-    n2: T,
+    pub(crate) n2: T,
     /// θ = |w|.
-    t: T,
+    pub(crate) t: T,
     /// θ/2.
     h: T,
     /// sin(θ/2).
-    sh: T,
+    pub(crate) sh: T,
     /// cos(θ/2).
-    ch: T,
+    pub(crate) ch: T,
 }
 
 /// The fast geometry of `w` and whether it applies (θ in [`exp::in_fast_range`]; false for
