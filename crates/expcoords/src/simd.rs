@@ -268,9 +268,10 @@ pub(crate) fn blocks2<T, K, const L: usize, const A: usize, const B: usize, cons
 
 /// Defines a kernel: the dispatching function `$name` (the best build for this CPU) over the
 /// generic block loop `$body::<T, L>` compiled three times, with `L` lanes per build and type
-/// (f32/f64); an f64 lane count of 0 for AVX-512F means that build uses the AVX2 one for f64
-/// (where the wider build measured slower). `$builds::all::<T>()` lists the builds this CPU
-/// runs, by name, for the tests.
+/// (f32/f64); a lane count of 0 for AVX-512F means that build uses the AVX2 one for that type
+/// (where the wider build measured slower: e.g. kernels with many outputs, whose transpose back
+/// compiled to slow `vscatter` instructions there). `$builds::all::<T>()` lists the builds
+/// this CPU runs, by name, for the tests.
 macro_rules! kernel {
     (
         $(#[$attr:meta])*
@@ -307,15 +308,19 @@ macro_rules! kernel {
             #[cfg(target_arch = "x86_64")]
             #[target_feature(enable = "avx512f")]
             pub(super) fn avx512<$T: $crate::Real>($($arg: $ty),*) -> $ret {
-                // An f64 lane count of 0 is never run (the dispatch takes AVX2 instead).
-                pick::<$T, $x32, { if $x64 == 0 { 1 } else { $x64 } }>($($arg),*)
+                // A lane count of 0 is never run (the dispatch takes AVX2 instead).
+                pick::<
+                    $T,
+                    { if $x32 == 0 { 1 } else { $x32 } },
+                    { if $x64 == 0 { 1 } else { $x64 } },
+                >($($arg),*)
             }
 
             /// Whether the AVX-512F build is used for `T`.
             #[cfg(target_arch = "x86_64")]
             #[inline(always)]
             pub(super) fn use_avx512<$T: $crate::Real>() -> bool {
-                !($T::IS_F64 && $x64 == 0)
+                if $T::IS_F64 { $x64 != 0 } else { $x32 != 0 }
             }
 
             /// The builds this CPU runs, by name.

@@ -54,7 +54,7 @@ kernel! {
     /// `out[i] = J(xi[i])` for the SE(3) Jacobian `which`.
     pub(crate) fn matrix_slice<T>(xi: &[Twist<T>], out: &mut [Mat6<T>], which: Which) -> ()
         = matrix_blocks in matrix_builds,
-        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 16/0,
+        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 0/0,
 }
 
 #[cfg(test)]
