@@ -282,11 +282,11 @@ pub(crate) fn matrix_fast<T: Real>(xi: &Twist<T>, which: Which) -> (Mat6<T>, boo
     let good = good & all_finite(q.as_flattened());
     match which {
         Which::Left | Which::Right => {
-            let (j, _) = so3::jacobian::matrix_fast(&w, Which::Left);
+            let j = so3::jacobian::matrix_of(&f, &w, Which::Left);
             (block(&j, &q), good)
         }
         Which::LeftInv | Which::RightInv => {
-            let (ji, _) = so3::jacobian::matrix_fast(&w, Which::LeftInv);
+            let ji = so3::jacobian::matrix_of(&f, &w, Which::LeftInv);
             let p = neg_product(&ji, &q);
             (block(&ji, &p), good & all_finite(p.as_flattened()))
         }

@@ -151,8 +151,14 @@ impl Which {
 #[inline(always)]
 pub(crate) fn matrix_fast<T: Real>(w: &Vec3<T>, which: Which) -> (Mat3<T>, bool) {
     let (f, good) = jacobian_coefficients::fast(w);
-    let (l, q) = which.fast(&f);
-    (assemble(l, w, q, w), good)
+    (matrix_of(&f, w, which), good)
+}
+
+/// [`matrix_fast`]'s matrix from the fast geometry `f` of `w` (shared with SE(3)'s Jacobians).
+#[inline(always)]
+pub(crate) fn matrix_of<T: Real>(f: &Fast<T>, w: &Vec3<T>, which: Which) -> Mat3<T> {
+    let (l, q) = which.fast(f);
+    assemble(l, w, q, w)
 }
 
 /// The Jacobian `which` of `w` off the fast path (the batch kernels' fix-up).
