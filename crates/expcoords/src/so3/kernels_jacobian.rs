@@ -112,7 +112,7 @@ kernel! {
     /// `out[i] = exp_derivative(w[i])`.
     pub(crate) fn exp_derivative_slice<T>(w: &[Vec3<T>], out: &mut [[Mat3<T>; 3]]) -> ()
         = exp_derivative_blocks in exp_derivative_builds,
-        lanes f32/f64: baseline 8/8, avx2 8/4, avx512 16/8,
+        lanes f32/f64: baseline 8/8, avx2 8/4, avx512 0/0,
 }
 
 #[cfg(test)]
