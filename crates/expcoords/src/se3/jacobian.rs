@@ -33,8 +33,9 @@
 //!   1e-2; see `so3/exp.rs`), sin θ = 2·sin(θ/2)·cos(θ/2) and cos θ − 1 = −2·sin²(θ/2) from the
 //!   vectorised polynomial sin/cos of θ/2 (`poly.rs`, within 2 ulp), as the SO(3) Jacobians'
 //!   own fast path (so c₁ is their C bitwise); libm elsewhere. Measured against the oracle
-//!   (tests/test_se3_jacobian.py, test_se3_coupling.py) this moved the worst errors by at most
-//!   ±0.5 eps at the switch points, within the unchanged bounds.
+//!   (tests/test_se3_jacobian.py, test_se3_coupling.py), this and the product-free form of Q
+//!   (see `products`) left every worst error within ±0.5 eps of the libm and matrix-product
+//!   version or lower (Q ≤ 0.75 eps f64, ≤ 0.57 eps32), under the unchanged bounds.
 //!
 //! Each Jacobian runs that fast path (`matrix_fast`, branch-free: both coefficient forms are
 //! computed and one selected) and the general route only for the elements it rejects (tiny,
@@ -216,8 +217,8 @@ fn unit_axis<T: Real>(w: &Vec3<T>, t: T, s: T, c: T, cm1: T) -> (Vec3<T>, T, T, 
 /// ```
 ///
 /// The diagonal's uᵢvᵢ − p and uᵢ² − n are summed from the other two components (no
-/// cancellation). About 60 operations instead of seven 3×3 products (the batch kernel: 29 →
-/// 17 ns per element); the oracle tests' bounds hold unchanged.
+/// cancellation). About 60 operations instead of seven 3×3 products (the f64 batch kernel,
+/// one thread: 29.5 → 21.9 ns per element); the oracle tests' bounds hold unchanged.
 #[inline(always)]
 fn products<T: Real>(c: &(Vec3<T>, T, T, T, T), v: &Vec3<T>) -> Mat3<T> {
     let (u, a1, a2, b, d) = *c;
