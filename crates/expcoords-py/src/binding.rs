@@ -113,7 +113,8 @@ macro_rules! binding {
         $(#[$doc])*
         #[pyo3::pyfunction]
         #[pyo3(signature = ($($a),+ $(, $o $(= $od)?)* $(, $out = None)?))]
-        #[allow(non_snake_case)]
+        // One parameter per Python argument (se3.approx_equal has seven and `py`).
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         fn $name<'py>(
             py: pyo3::Python<'py>,
             $($a: &pyo3::Bound<'py, pyo3::PyAny>,)+
