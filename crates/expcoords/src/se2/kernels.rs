@@ -218,7 +218,7 @@ kernel! {
     /// `out[i] = compose(a[i], b[i])`.
     pub(crate) fn compose_slice<T>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Mat3<T>]) -> ()
         = compose_blocks in compose_builds,
-        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 16/8,
+        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 0/0,
 }
 
 kernel! {

@@ -282,14 +282,14 @@ kernel! {
     /// `out[i] = compose(a[i], b[i])`.
     pub(crate) fn compose_slice<T>(a: &[Mat4<T>], b: &[Mat4<T>], out: &mut [Mat4<T>]) -> ()
         = compose_blocks in compose_builds,
-        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 16/8,
+        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 0/8,
 }
 
 kernel! {
     /// `out[i] = inverse(g[i])`.
     pub(crate) fn inverse_slice<T>(g: &[Mat4<T>], out: &mut [Mat4<T>]) -> ()
         = inverse_blocks in inverse_builds,
-        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 16/8,
+        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 0/0,
 }
 
 kernel! {

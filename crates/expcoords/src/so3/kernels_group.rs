@@ -177,14 +177,14 @@ kernel! {
     /// `out[i] = compose(a[i], b[i])` for equal-length slices.
     pub(crate) fn compose_slice<T>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Mat3<T>]) -> ()
         = compose_blocks in compose_builds,
-        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 16/8,
+        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 0/8,
 }
 
 kernel! {
     /// `out[i] = inverse(r[i])`.
     pub(crate) fn inverse_slice<T>(r: &[Mat3<T>], out: &mut [Mat3<T>]) -> ()
         = inverse_blocks in inverse_builds,
-        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 16/8,
+        lanes f32/f64: baseline 8/4, avx2 8/4, avx512 0/0,
 }
 
 kernel! {

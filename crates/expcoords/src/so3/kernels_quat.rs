@@ -253,7 +253,7 @@ kernel! {
     pub(crate) fn from_quat_slice<T>(q: &[Quat<T>], out: &mut [Mat3<T>])
         -> Result<(), (usize, Invalid<T>)>
         = from_quat_blocks in from_quat_builds,
-        lanes f32/f64: baseline 8/4, avx2 16/8, avx512 32/16,
+        lanes f32/f64: baseline 8/4, avx2 16/8, avx512 0/0,
 }
 
 kernel! {
