@@ -176,18 +176,20 @@ class Profile:
     out_ns: float | None  # into a preallocated out= (None: the function has no out=)
     floor_fresh: float  # numpy reading the inputs and writing a fresh output of the same shape
     floor_out: float  # ... writing into a preallocated one
+    base_floor: float  # floor_fresh of the base function (so3.exp / so3.log) in this dtype
 
     def verdict(self) -> str:
-        r, base = self.row, self.row.base_ns
-        if self.floor_fresh / base > r.target:
+        r = self.row
+        bytes_ratio = self.floor_fresh / self.base_floor
+        if bytes_ratio > r.target:
             return (
-                f"memory: numpy's floor for these {self.nbytes} B is already "
-                f"{self.floor_fresh / base:.2f}× so3.{r.base}"
+                f"memory: moving these {self.nbytes} B costs numpy {bytes_ratio:.2f}× what "
+                f"so3.{r.base}'s cost it"
             )
-        if self.out_ns is not None and self.out_ns / base <= r.target:
+        if self.out_ns is not None and self.out_ns / r.base_ns <= r.target:
             return (
                 f"the fresh array: {r.ns - self.out_ns:.1f} ns of page faults "
-                f"(out= {self.out_ns / base:.2f}× meets it)"
+                f"(out= {self.out_ns / r.base_ns:.2f}× meets it)"
             )
         spent = self.out_ns if self.out_ns is not None else r.ns
         floor = self.floor_out if self.out_ns is not None else self.floor_fresh
@@ -211,22 +213,34 @@ def profile_rows(t: Timer, rows: list[Target]) -> list[Profile]:
         base = Target(
             "scale", "so3.exp", name, exp_row.base_ns, exp_row.base_ns, "exp", 1.0, exp_row.n
         )
-        for r in [base, *todo]:
-            fn, args = labels[r.function]
-            x = [d[a] for a in args]
-            res = np.asarray(fn(*x))
-            try:
-                fn(*x, out=res)
-                out_ns: float | None = t(lambda fn=fn, x=x, res=res: fn(*x, out=res), r.n)
-            except TypeError:
-                out_ns = None
-            read = sum(t(lambda a=a: a.max(), r.n) for a in x)
-            one = np.ones((), res.dtype)
-            fresh = t(lambda res=res, one=one: np.full(res.shape, one), r.n)
-            fill = t(lambda res=res, one=one: res.fill(one), r.n)
-            nbytes = (sum(a.nbytes for a in x) + res.nbytes) // r.n
-            out.append(Profile(r, nbytes, out_ns, read + fresh, read + fill))
+        measured = [(r, *_traffic(t, r, labels, d)) for r in [base, *todo]]
+        floors = {"exp": measured[0][3]}
+        if any(r.base == "log" for r in todo):
+            log_row = Target("scale", "so3.log", name, 0.0, 0.0, "log", 1.0, exp_row.n)
+            floors["log"] = _traffic(t, log_row, {"so3.log": (so3.log, ("R",))}, d)[2]
+        for r, nbytes, out_ns, fresh, fill in measured:
+            out.append(Profile(r, nbytes, out_ns, fresh, fill, floors[r.base]))
     return out
+
+
+def _traffic(
+    t: Timer, r: Target, labels: dict[str, Any], d: dict[str, Any]
+) -> tuple[int, float | None, float, float]:
+    """(bytes per element, out= ns, fresh floor ns, preallocated floor ns) of a row."""
+    fn, args = labels[r.function]
+    x = [d[a] for a in args]
+    res = np.asarray(fn(*x))
+    try:
+        fn(*x, out=res)
+        out_ns: float | None = t(lambda: fn(*x, out=res), r.n)
+    except TypeError:
+        out_ns = None
+    read = sum(t(lambda a=a: a.max(), r.n) for a in x)
+    one = np.ones((), res.dtype)
+    fresh = t(lambda: np.full(res.shape, one), r.n)
+    fill = t(lambda: res.fill(one), r.n)
+    nbytes = (sum(a.nbytes for a in x) + res.nbytes) // r.n
+    return nbytes, out_ns, read + fresh, read + fill
 
 
 def profile_table(profiles: list[Profile]) -> list[str]:
