@@ -117,8 +117,8 @@ GROUPS: list[tuple[str, float, str, list[tuple[str, Callable[..., Any], tuple[st
             ("so3.from_mrp", so3.from_mrp, ("w",)),
             ("so3.to_gibbs", so3.to_gibbs, ("R",)),
             ("so3.from_gibbs", so3.from_gibbs, ("w",)),
-            ("so3.to_euler", lambda r, **k: so3.to_euler(r, "ZYX", **k), ("R",)),
-            ("so3.from_euler", lambda a, **k: so3.from_euler("ZYX", a, **k), ("w",)),
+            ("so3.to_euler", lambda r: so3.to_euler(r, "ZYX"), ("R",)),
+            ("so3.from_euler", lambda a: so3.from_euler("ZYX", a), ("w",)),
         ],
     ),
     (
@@ -200,6 +200,9 @@ def profile_rows(t: Timer, rows: list[Target]) -> list[Profile]:
     """A `Profile` of every row that misses its target, so3.exp's first for scale."""
     labels = {label: (fn, args) for g in GROUPS for label, fn, args in g[3]}
     labels["so3.exp"] = (so3.exp, ("w",))
+    # The sequence bound with out= passed through (not in GROUPS: a ** lambda costs single calls).
+    labels["so3.to_euler"] = (lambda r, **k: so3.to_euler(r, "ZYX", **k), ("R",))
+    labels["so3.from_euler"] = (lambda a, **k: so3.from_euler("ZYX", a, **k), ("w",))
     missed = [r for r in rows if r.ratio > r.target]
     if not missed:
         return []

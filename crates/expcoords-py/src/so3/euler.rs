@@ -94,7 +94,7 @@ fn to_euler<'py>(
         // (bitwise `so3::to_euler_locked`, scaled as `each` scales); 'project': `each`.
         let run = |start: usize, o: &mut [Vec3<T>]| {
             let chunk = &rs[start..start + o.len()];
-            if check.keeps_input() {
+            if check.keeps_input() && o.len() >= KERNEL_MIN {
                 crate::check::rotations(check.get(), [(chunk, "R")])
                     .map_err(|(k, e)| (start + k, e))?;
                 if let Ok(lock) = so3::batch::to_euler_locked(chunk, seq, o) {
@@ -184,7 +184,8 @@ fn from_euler<'py>(
         };
         // Radians: the core's vectorised kernel over each chunk (bitwise `so3::from_euler`).
         let run = |start: usize, o: &mut [Mat3<T>]| {
-            if !degrees && so3::batch::from_euler(seq, &angles[start..start + o.len()], o).is_ok() {
+            let kernel = !degrees && o.len() >= KERNEL_MIN;
+            if kernel && so3::batch::from_euler(seq, &angles[start..start + o.len()], o).is_ok() {
                 return Ok(());
             }
             for (k, slot) in o.iter_mut().enumerate() {
@@ -200,6 +201,11 @@ fn from_euler<'py>(
         Floats::F32([a]) => go(py, &a, seq, degrees, out),
     }
 }
+
+/// Below this many elements the bindings loop over the single-element functions (bitwise the
+/// kernels) instead: the kernels' set-up (the sequence's frame, the staged check) cost more
+/// than they save on a single call.
+const KERNEL_MIN: usize = 16;
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     add_functions!(m, to_euler, from_euler);
