@@ -328,6 +328,34 @@ fn atan2_any<T: Real>(y: T, x: T) -> T {
     if y < T::ZERO { -t } else { t }
 }
 
+/// q ⊗ (h0, h1·m₂) for the unit quaternion (w, v), projected on (1, m₁, m₂, m₁×m₂) using
+/// m₂ × (m₁ × m₂) = m₁: the (a, b, c, d) of both paths of [`to_davenport_locked`]. `+ 0` turns
+/// −0 into +0, so that atan2 never sees a signed zero.
+#[inline(always)]
+fn projected<T: Real>(w: T, v: &Vec3<T>, frame: &Davenport<T>) -> [T; 4] {
+    let (va, vb, vc) = (dot(v, &frame.m1), dot(v, &frame.m2), dot(v, &frame.mc));
+    let [h0, h1] = frame.half;
+    [
+        (h0 * w - h1 * vb) + T::ZERO,
+        (h0 * va - h1 * vc) + T::ZERO,
+        (h0 * vb + h1 * w) + T::ZERO,
+        (h0 * vc + h1 * va) + T::ZERO,
+    ]
+}
+
+/// The user's angles from the intrinsic (α₁, α₃) and φ: the middle angle φ − λ (negated for a
+/// flipped frame), the order reversed when extrinsic. Before `wrap`.
+#[inline(always)]
+fn in_order<T: Real>(frame: &Davenport<T>, a1: T, a3: T, phi: T) -> Vec3<T> {
+    let mid = phi - frame.lambda;
+    let mid = if frame.flipped { -mid } else { mid };
+    if frame.extrinsic {
+        [a3, mid, a1]
+    } else {
+        [a1, mid, a3]
+    }
+}
+
 /// [`to_davenport_locked`]'s fast path, branch-free for the batch kernel: the same method on
 /// Shepperd's quaternion by selects (`quat_matrix::shepperd_fast`, normalised unscaled, as
 /// `to_quat` where it scales nothing), the three atan2 by [`atan2_any`] / `atan2_pos_fine`
@@ -340,25 +368,13 @@ pub(crate) fn to_davenport_fast<T: Real>(r: &Mat3<T>, frame: &Davenport<T>) -> (
     let q = quat_matrix::shepperd_fast(r);
     let n = (((q[0] * q[0] + q[1] * q[1]) + q[2] * q[2]) + q[3] * q[3]).sqrt();
     let (w, v) = (q[0] / n, [q[1] / n, q[2] / n, q[3] / n]);
-    let (va, vb, vc) = (dot(&v, &frame.m1), dot(&v, &frame.m2), dot(&v, &frame.mc));
-    let [h0, h1] = frame.half;
-    let a = (h0 * w - h1 * vb) + T::ZERO;
-    let b = (h0 * va - h1 * vc) + T::ZERO;
-    let c = (h0 * vb + h1 * w) + T::ZERO;
-    let d = (h0 * vc + h1 * va) + T::ZERO;
+    let [a, b, c, d] = projected(w, &v, frame);
     let (sigma, delta) = (atan2_any(b, a), atan2_any(d, c));
     // norm3 of (c, d, 0) and (a, b, 0), summed as it sums them.
     let ncd = (c * c + d * d + T::ZERO * T::ZERO).sqrt();
     let nab = (a * a + b * b + T::ZERO * T::ZERO).sqrt();
     let phi = T::TWO * poly::atan2_pos_fine(ncd, nab);
-    let (a1, a3) = (sigma + delta, sigma - delta);
-    let mid = phi - frame.lambda;
-    let mid = if frame.flipped { -mid } else { mid };
-    let out = if frame.extrinsic {
-        [a3, mid, a1]
-    } else {
-        [a1, mid, a3]
-    };
+    let out = in_order(frame, sigma + delta, sigma - delta, phi);
     let big = |x: T, y: T| x.abs().max(y.abs());
     let in_range = |m: T| (m >= T::SMALL) & (m <= T::BIG);
     let qm = big(q[0], q[1]).max(big(q[2], q[3]));
@@ -376,14 +392,7 @@ pub(crate) fn to_davenport_slow<T: Real>(r: &Mat3<T>, frame: &Davenport<T>) -> (
     }
     let q = to_quat(r, true);
     let (w, v) = (q[0], [q[1], q[2], q[3]]);
-    let (va, vb, vc) = (dot(&v, &frame.m1), dot(&v, &frame.m2), dot(&v, &frame.mc));
-    let [h0, h1] = frame.half;
-    // q ⊗ (h0, h1·m₂) projected on (1, m₁, m₂, m₁×m₂), using m₂ × (m₁ × m₂) = m₁.
-    // `+ 0` turns −0 into +0, so that atan2 never sees a signed zero.
-    let a = (h0 * w - h1 * vb) + T::ZERO;
-    let b = (h0 * va - h1 * vc) + T::ZERO;
-    let c = (h0 * vb + h1 * w) + T::ZERO;
-    let d = (h0 * vc + h1 * va) + T::ZERO;
+    let [a, b, c, d] = projected(w, &v, frame);
     let sigma = b.atan2(a);
     let delta = d.atan2(c);
     let phi = T::TWO * norm3(&[c, d, T::ZERO]).atan2(norm3(&[a, b, T::ZERO]));
@@ -401,14 +410,7 @@ pub(crate) fn to_davenport_slow<T: Real>(r: &Mat3<T>, frame: &Davenport<T>) -> (
     } else {
         (sigma + delta, sigma - delta)
     };
-    let mid = phi - frame.lambda;
-    let mid = if frame.flipped { -mid } else { mid };
-    let out = if frame.extrinsic {
-        [a3, mid, a1]
-    } else {
-        [a1, mid, a3]
-    };
-    (out.map(wrap), lock0 || lock_pi)
+    (in_order(frame, a1, a3, phi).map(wrap), lock0 || lock_pi)
 }
 
 /// The Davenport angles of `r`: [`to_davenport_locked`] without the flag.
