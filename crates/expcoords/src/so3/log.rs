@@ -48,13 +48,12 @@ pub(crate) fn in_fast_range<T: Real>(qw: T, size: T) -> bool {
 /// over it vectorises.
 #[inline(always)]
 pub(crate) fn fast<T: Real>(r: &Mat3<T>) -> (Vec3<T>, T, T) {
-    let one = T::ONE;
     let size = r.iter().flatten().fold(T::ZERO, |s, &x| s + x.abs());
     let [qw, v0, v1, v2] = quat_matrix::shepperd_fast(r);
     let v = [v0, v1, v2];
     let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     let ratio = n / qw;
-    let series = T::TWO / qw * (one - ratio * ratio / T::from_f64(3.0));
+    let series = series_over_norm(ratio, qw);
     let atan = T::TWO * poly::atan2_pos(n, qw) / n;
     let f = if ratio < T::LOG_SERIES_MAX {
         series
@@ -76,6 +75,14 @@ pub(crate) fn slow<T: Real>(r: &Mat3<T>) -> Vec3<T> {
     }
 }
 
+/// θ/|v| = (2/q_w)·(1 − (|v|/q_w)²/3) below [`Real::LOG_SERIES_MAX`] in `ratio` = |v|/q_w (the
+/// series of 2·atan(ratio)/|v|; truncation < eps/10 there): shared by every path that turns a
+/// quaternion into an angle, so they agree bitwise.
+#[inline(always)]
+pub(crate) fn series_over_norm<T: Real>(ratio: T, qw: T) -> T {
+    T::TWO / qw * (T::ONE - ratio * ratio / T::from_f64(3.0))
+}
+
 /// θ/|v| for the quaternion (q_w, v), |v| = n > 0, q_w ≥ 0.
 #[inline(always)]
 pub(crate) fn angle_over_norm<T: Real>(n: T, qw: T) -> T {
@@ -84,7 +91,7 @@ pub(crate) fn angle_over_norm<T: Real>(n: T, qw: T) -> T {
     }
     let ratio = n / qw; // +∞ at a half turn
     if ratio < T::LOG_SERIES_MAX {
-        T::TWO / qw * (T::ONE - ratio * ratio / T::from_f64(3.0))
+        series_over_norm(ratio, qw)
     } else {
         T::TWO * n.atan2(qw) / n
     }
@@ -126,7 +133,7 @@ pub(crate) fn angle_fast<T: Real>(r: &Mat3<T>) -> (T, bool) {
     let m = v0.abs().max(v1.abs()).max(v2.abs());
     let n = (v0 * v0 + v1 * v1 + v2 * v2).sqrt();
     let ratio = n / qw;
-    let series = T::TWO / qw * (T::ONE - ratio * ratio / T::from_f64(3.0)) * n;
+    let series = series_over_norm(ratio, qw) * n;
     let atan = T::TWO * poly::atan2_pos(n, qw);
     let theta = if n < qw * T::LOG_SERIES_MAX && ratio < T::LOG_SERIES_MAX {
         series

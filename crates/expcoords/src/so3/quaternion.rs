@@ -3,7 +3,7 @@
 //! Quaternions here are `[w, x, y, z]` (scalar first, Hamilton convention, active rotation
 //! `R(q)·v = q ⊗ v ⊗ q*`). The Python layer also offers the scalar-last `xyzw` order.
 
-use super::log::angle_over_norm;
+use super::log::{angle_over_norm, series_over_norm};
 use super::norm::norm3;
 use super::{Invalid, Mat3, Vec3, exp, quat_matrix};
 use crate::linalg::finite;
@@ -244,7 +244,7 @@ pub(crate) fn rotvec_from_quat_fast<T: Real>(q: &Quat<T>) -> (Vec3<T>, bool) {
     let good = all_finite(q) & (qw != T::ZERO) & (qw.max(mv) <= T::BIG) & (mv >= T::SMALL);
     let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     let ratio = n / qw;
-    let series = T::TWO / qw * (T::ONE - ratio * ratio / T::from_f64(3.0));
+    let series = series_over_norm(ratio, qw);
     let atan = if T::IS_F64 {
         poly::atan2_pos_fine(n, qw)
     } else {
