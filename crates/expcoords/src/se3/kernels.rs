@@ -300,7 +300,8 @@ kernel! {
 }
 
 kernel! {
-    /// `out[i] = adjoint(g[i])`.
+    /// `out[i] = adjoint(g[i])` (element by element: the lane counts are not used, only the
+    /// builds' instruction sets).
     pub(crate) fn adjoint_slice<T>(g: &[Mat4<T>], out: &mut [Mat6<T>]) -> ()
         = adjoint_blocks in adjoint_builds,
         lanes f32/f64: baseline 8/4, avx2 8/4, avx512 16/8,
