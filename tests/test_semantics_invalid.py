@@ -181,13 +181,18 @@ def test_vee_check():
 
 @pytest.mark.parametrize("dtype", [np.float64, np.float32], ids=["f64", "f32"])
 def test_checked_kernels_name_the_first_bad_element_in_element_order(dtype):
-    # The batch check (so3.first_invalid per argument) against the broadcast path, which checks
+    # The batch kernels' check (fused into their lanes) against the broadcast path, which checks
     # element by element: argument R1 at index i before R2 at i, and any index before a later
     # one; N spans many blocks and the threads' chunks.
     n = 20_011
     good = rotations(rng_for("order", 0), (n,), dtype)
     other = rotations(rng_for("order", 1), (n,), dtype)
-    fns = [so3.minus, lambda a, b: so3.slerp(a, b, np.full(a.shape[:-2], 0.25, dtype))]
+    fns = [
+        so3.minus,
+        so3.distance,
+        so3.approx_equal,
+        lambda a, b: so3.slerp(a, b, np.full(a.shape[:-2], 0.25, dtype)),
+    ]
     for bad1, bad2 in [(17_001, 17_001), (17_002, 9_999), (64, 65), (None, 19_999), (5, None)]:
         a, b = good.copy(), other.copy()
         if bad1 is not None:
@@ -203,7 +208,7 @@ def test_checked_kernels_name_the_first_bad_element_in_element_order(dtype):
             name = "R1" if first == bad1 else "R2"
             assert str(kernel.value).startswith(f"`{name}` at index ({first},)")
             assert str(broadcast.value).startswith(f"`{name}` at index (0, {first})")
-    single = [so3.to_quat, so3.to_mrp, so3.to_gibbs]
+    single = [so3.to_quat, so3.to_mrp, so3.to_gibbs, lambda r: so3.to_euler(r, "ZYX")]
     for k in (0, 63, 64, n - 1):
         r = good.copy()
         r[k, 0] *= 3.0

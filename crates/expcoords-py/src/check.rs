@@ -2,11 +2,11 @@
 //! core's (`so3::validated`, `se3::validated`, `so2::log_with`, ...); nothing is re-coded here.
 
 use expcoords::so3::{self, Mat3};
-use expcoords::{Check, Real};
+use expcoords::{BatchError, Check, Real};
 use pyo3::PyResult;
 use pyo3::exceptions::PyValueError;
 
-use crate::map::{At, Bad, Kernel};
+use crate::map::{At, Bad};
 
 /// A parsed `check=`: the core's [`Check`] once the dtype (and so the tolerance) is known.
 #[derive(Clone, Copy)]
@@ -76,53 +76,37 @@ impl Mode {
     }
 }
 
-/// `so3::validated` of every element of a chunk of rotation arguments, in the element
-/// function's order (each argument at index 0, then at 1, ...): the first failure with its index
-/// in the chunk, naming the argument after the first. Nothing to do for `Check::Unchecked`, and
-/// nothing can fail under `Check::Project` (it projects); 'raise' runs the core's batch test
-/// [`so3::first_invalid`] on each argument (a later argument is searched only before the
-/// earliest failure found so far).
-pub fn rotations<T: Real, const N: usize>(
-    check: Check<T>,
-    args: [(&[Mat3<T>], &'static str); N],
-) -> Result<(), (usize, Bad<T>)> {
-    let Check::Raise { tol } = check else {
-        return Ok(());
-    };
-    let mut first: Option<(usize, Result<(), Bad<T>>)> = None;
-    for (j, (a, name)) in args.iter().enumerate() {
-        let end = first.as_ref().map_or(a.len(), |f| f.0);
-        if let Some((i, e)) = so3::first_invalid(&a[..end], tol) {
-            let r = Err(e);
-            first = Some((
-                i,
-                if j == 0 {
-                    r.map_err(Bad::from)
-                } else {
-                    r.at(name)
-                },
-            ));
-        }
-    }
-    match first {
-        Some((i, r)) => r.map_err(|e| (i, e)),
-        None => Ok(()),
-    }
-}
-
-/// The kernel of a function checked by `Mode` (see `binding!`): `None` for 'project' (the
-/// element function projects), else [`rotations`] of its rotation arguments, then `kernel`.
+/// The kernel of a function checked by `Mode` whose core kernel takes the check itself (the
+/// rotation test fused into its lanes: `minus`, `slerp`, `to_quat`, ...; see `binding!`):
+/// `None` for 'project' (the element function projects), else `kernel(check)`. Its first
+/// failure names the argument that fails there: the first of `args` whose test fails at that
+/// index, as the element function tests them (the first argument unnamed, as [`rotations`]).
 #[inline(always)]
-pub fn kernel<T: Real, K: Kernel<Bad<T>>, const N: usize>(
+pub fn fused<T: Real, const N: usize>(
     mode: Mode,
     args: [(&[Mat3<T>], &'static str); N],
-    kernel: impl FnOnce() -> K,
+    kernel: impl FnOnce(Check<T>) -> Result<(), so3::Error<T>>,
 ) -> Option<Result<(), (usize, Bad<T>)>> {
     if !mode.keeps_input() {
         return None;
     }
-    match rotations(mode.get(), args) {
-        Ok(()) => kernel().outcome(),
-        Err(e) => Some(Err(e)),
+    let check = mode.get();
+    match kernel(check) {
+        Ok(()) => Some(Ok(())),
+        Err(BatchError::Invalid { index, reason }) => {
+            let j = args
+                .iter()
+                .position(|(a, _)| so3::validated(&a[index], check).is_err())
+                .unwrap_or(0);
+            let bad = Err::<(), _>(reason);
+            let e = if j == 0 {
+                bad.map_err(Bad::from)
+            } else {
+                bad.at(args[j].1)
+            };
+            Some(e.map_err(|e| (index, e)))
+        }
+        // The slices of a chunk have one length: not reached; the element function decides.
+        Err(_) => None,
     }
 }

@@ -117,25 +117,40 @@ fn rows<'a, T: Real>(d: &'a Data<T>, n: usize) -> Vec<Row<'a>> {
         row!("so3.plus", z9, |o| batch::plus(&d.r, &d.v, o), |i| {
             so3::plus(&d.r[i], &d.v[i])
         }),
-        row!("so3.minus", z3, |o| batch::minus(&d.r, &d.r2, o), |i| {
-            so3::minus(&d.r[i], &d.r2[i])
-        }),
+        row!(
+            "so3.minus",
+            z3,
+            |o| batch::minus(&d.r, &d.r2, o, Check::Unchecked),
+            |i| { so3::minus(&d.r[i], &d.r2[i]) }
+        ),
+        row!(
+            "so3.minus checked",
+            z3,
+            |o| batch::minus(&d.r, &d.r2, o, Check::default()),
+            |i| {
+                let c = Check::default();
+                so3::minus(
+                    &so3::validated(&d.r[i], c).unwrap(),
+                    &so3::validated(&d.r2[i], c).unwrap(),
+                )
+            }
+        ),
         row!(
             "so3.slerp",
             z9,
-            |o| batch::slerp(&d.r, &d.r2, &d.t, o),
+            |o| batch::slerp(&d.r, &d.r2, &d.t, o, Check::Unchecked),
             |i| { so3::slerp(&d.r[i], &d.r2[i], d.t[i]) }
         ),
         row!(
             "so3.distance",
             T::ZERO,
-            |o| batch::distance(&d.r, &d.r2, o),
+            |o| batch::distance(&d.r, &d.r2, o, Check::Unchecked),
             |i| { so3::distance(&d.r[i], &d.r2[i]) }
         ),
         row!(
             "so3.approx_equal",
             false,
-            |o| batch::approx_equal(&d.r, &d.r2, o, None),
+            |o| batch::approx_equal(&d.r, &d.r2, o, None, Check::Unchecked),
             |i| { so3::approx_equal(&d.r[i], &d.r2[i], None) }
         ),
         row!(
@@ -153,7 +168,12 @@ fn rows<'a, T: Real>(d: &'a Data<T>, n: usize) -> Vec<Row<'a>> {
         row!(
             "so3.to_euler",
             z3,
-            |o| batch::to_euler(&d.r, so3::EulerSeq::parse("ZYX").unwrap(), o),
+            |o| batch::to_euler(
+                &d.r,
+                so3::EulerSeq::parse("ZYX").unwrap(),
+                o,
+                Check::Unchecked
+            ),
             |i| { so3::to_euler(&d.r[i], so3::EulerSeq::parse("ZYX").unwrap()) }
         ),
         row!(
@@ -195,7 +215,7 @@ fn rows<'a, T: Real>(d: &'a Data<T>, n: usize) -> Vec<Row<'a>> {
         row!(
             "so3.to_quat",
             [T::ZERO; 4],
-            |o| batch::to_quat(&d.r, o, true),
+            |o| batch::to_quat(&d.r, o, true, Check::Unchecked),
             |i| { so3::to_quat(&d.r[i], true) }
         ),
         row!("so3.from_quat", z9, |o| batch::from_quat(&d.q, o), |i| {
@@ -207,15 +227,21 @@ fn rows<'a, T: Real>(d: &'a Data<T>, n: usize) -> Vec<Row<'a>> {
             |o| batch::quat_from_rotvec(&d.w, o),
             |i| { so3::quat_from_rotvec(&d.w[i]) }
         ),
-        row!("so3.to_mrp", z3, |o| batch::to_mrp(&d.r, o), |i| {
-            so3::to_mrp(&d.r[i])
-        }),
+        row!(
+            "so3.to_mrp",
+            z3,
+            |o| batch::to_mrp(&d.r, o, Check::Unchecked),
+            |i| { so3::to_mrp(&d.r[i]) }
+        ),
         row!("so3.from_mrp", z9, |o| batch::from_mrp(&d.v, o), |i| {
             so3::from_mrp(&d.v[i])
         }),
-        row!("so3.to_gibbs", z3, |o| batch::to_gibbs(&d.r, o), |i| {
-            so3::to_gibbs(&d.r[i])
-        }),
+        row!(
+            "so3.to_gibbs",
+            z3,
+            |o| batch::to_gibbs(&d.r, o, Check::Unchecked),
+            |i| { so3::to_gibbs(&d.r[i]) }
+        ),
         row!("so3.from_gibbs", z9, |o| batch::from_gibbs(&d.v, o), |i| {
             so3::from_gibbs(&d.v[i])
         }),

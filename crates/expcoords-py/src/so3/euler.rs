@@ -3,6 +3,7 @@
 
 use core::sync::atomic::{AtomicBool, Ordering};
 
+use expcoords::BatchError;
 use expcoords::so3::{self, EulerSeq, Mat3, Vec3};
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
@@ -90,14 +91,17 @@ fn to_euler<'py>(
             }
             Ok::<Vec3<T>, Bad<T>>(a.map(|x| x * scale))
         };
-        // 'raise' and 'none': the vectorised check and the core's kernel over each chunk
-        // (bitwise `so3::to_euler_locked`, scaled as `each` scales); 'project': `each`.
+        // 'raise' and 'none': the core's kernel over each chunk, the check fused in (bitwise
+        // `so3::to_euler_locked`, scaled as `each` scales, failing where `each` fails first);
+        // 'project': `each`.
         let run = |start: usize, o: &mut [Vec3<T>]| {
             let chunk = &rs[start..start + o.len()];
             if check.keeps_input() && o.len() >= KERNEL_MIN {
-                crate::check::rotations(check.get(), [(chunk, "R")])
-                    .map_err(|(k, e)| (start + k, e))?;
-                if let Ok(lock) = so3::batch::to_euler_locked(chunk, seq, o) {
+                let done = so3::batch::to_euler_locked(chunk, seq, o, check.get());
+                if let Err(BatchError::Invalid { index, reason }) = done {
+                    return Err((start + index, Bad::from(reason)));
+                }
+                if let Ok(lock) = done {
                     if lock {
                         locked.store(true, Ordering::Relaxed);
                     }

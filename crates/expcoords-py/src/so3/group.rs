@@ -235,7 +235,7 @@ binding! {
         let r1 = so3::validated(R1, check.get())?;
         so3::minus(&r1, &so3::validated(R2, check.get()).at("R2")?)
     } kernel |a, b, o| {
-        crate::check::kernel(check, [(a, "R1"), (b, "R2")], || so3::batch::minus(a, b, o))
+        crate::check::fused(check, [(a, "R1"), (b, "R2")], |c| so3::batch::minus(a, b, o, c))
     }
 }
 
@@ -273,7 +273,7 @@ binding! {
         let r1 = so3::validated(R1, check.get())?;
         so3::distance(&r1, &so3::validated(R2, check.get()).at("R2")?)
     } kernel |a, b, o| {
-        crate::check::kernel(check, [(a, "R1"), (b, "R2")], || so3::batch::distance(a, b, o))
+        crate::check::fused(check, [(a, "R1"), (b, "R2")], |c| so3::batch::distance(a, b, o, c))
     }
 }
 
@@ -328,8 +328,8 @@ binding! {
         so3::approx_equal(&r1, &so3::validated(R2, check.get()).at("R2")?, atol)
     } kernel |a, b, o| {
         let atol = atol.map(|x| T::from_f64(if degrees { x.to_radians() } else { x }));
-        crate::check::kernel(check, [(a, "R1"), (b, "R2")], || {
-            so3::batch::approx_equal(a, b, o, atol)
+        crate::check::fused(check, [(a, "R1"), (b, "R2")], |c| {
+            so3::batch::approx_equal(a, b, o, atol, c)
         })
     }
 }

@@ -49,7 +49,7 @@ binding! {
         let r1 = so3::validated(R1, check.get())?;
         so3::slerp(&r1, &so3::validated(R2, check.get()).at("R2")?, *t)
     } kernel |a, b, t, o| {
-        crate::check::kernel(check, [(a, "R1"), (b, "R2")], || so3::batch::slerp(a, b, t, o))
+        crate::check::fused(check, [(a, "R1"), (b, "R2")], |c| so3::batch::slerp(a, b, t, o, c))
     }
 }
 

@@ -32,7 +32,7 @@ binding! {
     /// array([1., 0., 0.])
     fn to_mrp(R: Mat3<T>; check: &str = "raise" => Mode) -> Result<Vec3<T>>, out {
         so3::to_mrp(&so3::validated(R, check.get())?)
-    } kernel |r, o| crate::check::kernel(check, [(r, "R")], || so3::batch::to_mrp(r, o))
+    } kernel |r, o| crate::check::fused(check, [(r, "R")], |c| so3::batch::to_mrp(r, o, c))
 }
 
 binding! {
@@ -91,7 +91,7 @@ binding! {
     /// array([ 0., inf,  0.])
     fn to_gibbs(R: Mat3<T>; check: &str = "raise" => Mode) -> Result<Vec3<T>>, out {
         so3::to_gibbs(&so3::validated(R, check.get())?)
-    } kernel |r, o| crate::check::kernel(check, [(r, "R")], || so3::batch::to_gibbs(r, o))
+    } kernel |r, o| crate::check::fused(check, [(r, "R")], |c| so3::batch::to_gibbs(r, o, c))
 }
 
 binding! {

@@ -47,8 +47,8 @@ binding! {
     ) -> Result<Quat<T>>, out {
         order.write(so3::to_quat(&so3::validated(R, check.get())?, canonical))
     } kernel |r, o| {
-        crate::check::kernel(check, [(r, "R")], || {
-            order.write_all(o, |o| so3::batch::to_quat(r, o, canonical))
+        crate::check::fused(check, [(r, "R")], |c| {
+            order.write_all(o, |o| so3::batch::to_quat(r, o, canonical, c))
         })
     }
 }

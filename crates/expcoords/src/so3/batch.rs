@@ -279,30 +279,99 @@ pub fn plus<T: Real>(r: &[Mat3<T>], w: &[Vec3<T>], out: &mut [Mat3<T>]) -> Resul
     Ok(())
 }
 
-/// [`super::minus`] of each pair.
-pub fn minus<T: Real>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Vec3<T>]) -> Result<(), Error<T>> {
-    same_len3(a, b, out)?;
-    kernels_group::minus_slice(a, b, out);
+/// How a kernel with the rotation test fused in runs under `check`: `Some(tol)` for
+/// [`Check::Raise`], `Some(None)` unchecked; `None` for [`Check::Project`], which the callers
+/// run element by element on the nearest rotations.
+fn fused<T: Real>(check: Check<T>) -> Option<Option<T>> {
+    match check {
+        Check::Raise { tol } => Some(Some(tol)),
+        Check::Unchecked => Some(None),
+        Check::Project => None,
+    }
+}
+
+/// A kernel's first failure as the batch error.
+fn invalid<V, T>(r: Result<V, (usize, super::Invalid<T>)>) -> Result<V, Error<T>> {
+    r.map_err(|(index, reason)| Error::Invalid { index, reason })
+}
+
+/// `f` of each pair of nearest rotations ([`Check::Project`] of two inputs).
+fn projected2<T: Real, V>(
+    a: &[Mat3<T>],
+    b: &[Mat3<T>],
+    out: &mut [V],
+    f: impl Fn(&Mat3<T>, &Mat3<T>) -> V,
+) -> Result<(), Error<T>> {
+    for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
+        *o = f(&super::nearest_rotation(x), &super::nearest_rotation(y));
+    }
     Ok(())
 }
 
-/// [`super::distance`] of each pair.
+/// `f` of each nearest rotation ([`Check::Project`] of one input).
+fn projected1<T: Real, V>(
+    r: &[Mat3<T>],
+    out: &mut [V],
+    f: impl Fn(&Mat3<T>) -> V,
+) -> Result<(), Error<T>> {
+    map(r, out, |m| f(&super::nearest_rotation(m)))
+}
+
+/// [`super::minus`] of each pair, both validated as `check` says (`a[i]` first: the error is
+/// the first element at which either is not a rotation).
+///
+/// Vectorised like [`exp`] (the test fused into the kernel); bitwise equal to
+/// [`super::minus`] of each pair.
+///
+/// ```
+/// use expcoords::so3::{self, batch, Check, Error};
+/// let a = [so3::exp(&[0.0f64, 0.0, 0.5]); 3];
+/// let mut b = [so3::exp(&[0.0, 0.0, 0.2]); 3];
+/// let mut out = [[0.0; 3]; 3];
+/// batch::minus(&a, &b, &mut out, Check::default()).unwrap();
+/// assert_eq!(out[2], so3::minus(&a[2], &b[2]));
+/// b[1][0][0] = 2.0;
+/// let e = batch::minus(&a, &b, &mut out, Check::default());
+/// assert!(matches!(e, Err(Error::Invalid { index: 1, .. })));
+/// ```
+pub fn minus<T: Real>(
+    a: &[Mat3<T>],
+    b: &[Mat3<T>],
+    out: &mut [Vec3<T>],
+    check: Check<T>,
+) -> Result<(), Error<T>> {
+    same_len3(a, b, out)?;
+    match fused(check) {
+        Some(tol) => invalid(kernels_group::minus_slice(a, b, out, tol)),
+        None => projected2(a, b, out, super::minus),
+    }
+}
+
+/// [`super::distance`] of each pair, both validated as `check` says (as [`minus`]).
 ///
 /// Vectorised like [`exp`]; bitwise equal to [`super::distance`] of each pair.
-pub fn distance<T: Real>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [T]) -> Result<(), Error<T>> {
+pub fn distance<T: Real>(
+    a: &[Mat3<T>],
+    b: &[Mat3<T>],
+    out: &mut [T],
+    check: Check<T>,
+) -> Result<(), Error<T>> {
     same_len3(a, b, out)?;
-    kernels_distance::distance_slice(a, b, out);
-    Ok(())
+    match fused(check) {
+        Some(tol) => invalid(kernels_distance::distance_slice(a, b, out, tol)),
+        None => projected2(a, b, out, super::distance),
+    }
 }
 
-/// [`super::approx_equal`] of each pair (`atol` `None`: [`super::approx_equal_tol`]).
+/// [`super::approx_equal`] of each pair (`atol` `None`: [`super::approx_equal_tol`]), both
+/// validated as `check` says (as [`minus`]).
 ///
 /// ```
 /// use expcoords::so3::{self, batch};
 /// let a = [so3::exp(&[0.1f64, 0.2, 0.3]); 2];
 /// let b = [a[0], so3::exp(&[0.1, 0.2, 0.3 + 1e-6])];
 /// let mut out = [false; 2];
-/// batch::approx_equal(&a, &b, &mut out, None).unwrap();
+/// batch::approx_equal(&a, &b, &mut out, None, so3::Check::default()).unwrap();
 /// assert_eq!(out, [true, false]);
 /// ```
 pub fn approx_equal<T: Real>(
@@ -310,35 +379,56 @@ pub fn approx_equal<T: Real>(
     b: &[Mat3<T>],
     out: &mut [bool],
     atol: Option<T>,
+    check: Check<T>,
 ) -> Result<(), Error<T>> {
     same_len3(a, b, out)?;
     let atol = atol.unwrap_or_else(super::approx_equal_tol);
-    kernels_distance::approx_equal_slice(a, b, out, atol);
-    Ok(())
+    match fused(check) {
+        Some(tol) => invalid(kernels_distance::approx_equal_slice(a, b, out, atol, tol)),
+        None => projected2(a, b, out, |x, y| super::approx_equal(x, y, Some(atol))),
+    }
 }
 
-/// [`super::slerp`] of each pair at the matching `t`.
+/// [`super::slerp`] of each pair at the matching `t`, both validated as `check` says (as
+/// [`minus`]).
+///
+/// Vectorised like [`exp`]; bitwise equal to [`super::slerp`] of each triple.
 pub fn slerp<T: Real>(
     a: &[Mat3<T>],
     b: &[Mat3<T>],
     t: &[T],
     out: &mut [Mat3<T>],
+    check: Check<T>,
 ) -> Result<(), Error<T>> {
     same_len(a, t)?;
     same_len3(a, b, out)?;
-    kernels_group::slerp_slice(a, b, t, out);
-    Ok(())
+    match fused(check) {
+        Some(tol) => invalid(kernels_group::slerp_slice(a, b, t, out, tol)),
+        None => {
+            for (((o, x), y), &ti) in out.iter_mut().zip(a).zip(b).zip(t) {
+                let (x, y) = (super::nearest_rotation(x), super::nearest_rotation(y));
+                *o = super::slerp(&x, &y, ti);
+            }
+            Ok(())
+        }
+    }
 }
 
-/// [`super::to_quat`] of each matrix (`[w, x, y, z]`).
+/// [`super::to_quat`] of each matrix (`[w, x, y, z]`), validated as `check` says.
+///
+/// Vectorised like [`exp`] (the test fused into the kernel); bitwise equal to
+/// [`super::to_quat`] of each matrix.
 pub fn to_quat<T: Real>(
     r: &[Mat3<T>],
     out: &mut [super::Quat<T>],
     canonical: bool,
+    check: Check<T>,
 ) -> Result<(), Error<T>> {
     same_len(r, out)?;
-    kernels_quat::to_quat_slice(r, out, canonical);
-    Ok(())
+    match fused(check) {
+        Some(tol) => invalid(kernels_quat::to_quat_slice(r, out, canonical, tol)),
+        None => projected1(r, out, |m| super::to_quat(m, canonical)),
+    }
 }
 
 /// [`super::from_quat`] of each quaternion; stops at the first zero quaternion.
@@ -368,19 +458,21 @@ pub fn quat_from_rotvec<T: Real>(
     Ok(())
 }
 
-/// [`super::to_euler`] of each matrix (the frame of `seq` is built once).
+/// [`super::to_euler`] of each matrix (the frame of `seq` is built once), validated as
+/// `check` says.
 ///
 /// Vectorised like [`exp`]; bitwise equal to [`super::to_euler`] of each element.
 pub fn to_euler<T: Real>(
     r: &[Mat3<T>],
     seq: super::EulerSeq,
     out: &mut [Vec3<T>],
+    check: Check<T>,
 ) -> Result<(), Error<T>> {
-    to_euler_locked(r, seq, out).map(drop)
+    to_euler_locked(r, seq, out, check).map(drop)
 }
 
-/// [`super::to_euler_locked`] of each matrix: the angles, and whether any element is exactly
-/// at the gimbal lock.
+/// [`super::to_euler_locked`] of each matrix, validated as `check` says: the angles, and
+/// whether any element is exactly at the gimbal lock.
 ///
 /// Vectorised like [`exp`]; bitwise equal to [`super::to_euler_locked`] of each element.
 ///
@@ -389,16 +481,28 @@ pub fn to_euler<T: Real>(
 /// let seq = EulerSeq::parse("ZYZ").unwrap();
 /// let r = [so3::from_euler(seq, &[0.3f64, 0.0, -0.7]), so3::exp(&[0.1, 0.2, 0.3])];
 /// let mut out = [[0.0; 3]; 2];
-/// assert!(batch::to_euler_locked(&r, seq, &mut out).unwrap());
+/// assert!(batch::to_euler_locked(&r, seq, &mut out, so3::Check::default()).unwrap());
 /// assert_eq!(out[1], so3::to_euler(&r[1], seq));
 /// ```
 pub fn to_euler_locked<T: Real>(
     r: &[Mat3<T>],
     seq: super::EulerSeq,
     out: &mut [Vec3<T>],
+    check: Check<T>,
 ) -> Result<bool, Error<T>> {
     same_len(r, out)?;
-    Ok(kernels_euler::to_davenport_slice(&seq.frame(), r, out))
+    let frame = seq.frame();
+    match fused(check) {
+        Some(tol) => invalid(kernels_euler::to_davenport_slice(&frame, r, out, tol)),
+        None => {
+            let mut locked = false;
+            for (o, m) in out.iter_mut().zip(r) {
+                let (a, lock) = super::to_davenport_locked(&super::nearest_rotation(m), &frame);
+                (*o, locked) = (a, locked | lock);
+            }
+            Ok(locked)
+        }
+    }
 }
 
 /// [`super::from_euler`] of each angle triple.
@@ -414,11 +518,17 @@ pub fn from_euler<T: Real>(
     Ok(())
 }
 
-/// [`super::to_mrp`] of each matrix.
-pub fn to_mrp<T: Real>(r: &[Mat3<T>], out: &mut [Vec3<T>]) -> Result<(), Error<T>> {
+/// [`super::to_mrp`] of each matrix, validated as `check` says.
+pub fn to_mrp<T: Real>(
+    r: &[Mat3<T>],
+    out: &mut [Vec3<T>],
+    check: Check<T>,
+) -> Result<(), Error<T>> {
     same_len(r, out)?;
-    kernels_quat::to_vector_slice(r, out, ToVector::Mrp);
-    Ok(())
+    match fused(check) {
+        Some(tol) => invalid(kernels_quat::to_vector_slice(r, out, ToVector::Mrp, tol)),
+        None => projected1(r, out, super::to_mrp),
+    }
 }
 
 /// [`super::from_mrp`] of each vector.
@@ -428,11 +538,17 @@ pub fn from_mrp<T: Real>(p: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error
     Ok(())
 }
 
-/// [`super::to_gibbs`] of each matrix.
-pub fn to_gibbs<T: Real>(r: &[Mat3<T>], out: &mut [Vec3<T>]) -> Result<(), Error<T>> {
+/// [`super::to_gibbs`] of each matrix, validated as `check` says.
+pub fn to_gibbs<T: Real>(
+    r: &[Mat3<T>],
+    out: &mut [Vec3<T>],
+    check: Check<T>,
+) -> Result<(), Error<T>> {
     same_len(r, out)?;
-    kernels_quat::to_vector_slice(r, out, ToVector::Gibbs);
-    Ok(())
+    match fused(check) {
+        Some(tol) => invalid(kernels_quat::to_vector_slice(r, out, ToVector::Gibbs, tol)),
+        None => projected1(r, out, super::to_gibbs),
+    }
 }
 
 /// [`super::from_gibbs`] of each vector.

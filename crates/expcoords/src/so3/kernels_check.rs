@@ -7,14 +7,27 @@
 //! matrices pass (their results are NaN, not errors) and returns the error of a failing one, so
 //! the batch decides exactly as a loop of the scalar test.
 //!
-//! Run before a kernel that takes its input unchanged (`to_quat`, `to_mrp`, `to_gibbs`, `minus`,
-//! `slerp`, ...): a loop of the scalar test was the larger part of those functions' time (f32
-//! `to_quat`: ~11 ns of the 11.3 ns per element at N = 1e6).
+//! [`Checked`] fuses the same test into another kernel (`to_quat`, `to_mrp`, `to_gibbs`,
+//! `to_euler`, the product stage of `minus`, `distance`, `approx_equal`, `slerp`): the test then
+//! reads the matrices that the kernel's block has already transposed, in `Lane::accept`'s lane
+//! loop (a separate pass over the batch cost f32 `minus` 3 ns of its 8 per element at
+//! N = 1e6, two threads; fused, ~0.3 ns per matrix, as the checked log).
+
+use core::convert::Infallible;
 
 use super::check::{defect_det, rotation_test};
 use super::{Invalid, Mat3};
 use crate::Real;
-use crate::simd::{Flat, Lane, all_finite, blocks, kernel, mat3, none};
+use crate::simd::{Flat, Lane, all_finite, blocks, blocks1, kernel, mat3, none};
+
+/// Whether `m` passes [`rotation_test`] at `tol` on the fast path: finite, det > 0 and
+/// max|RᵀR − I| ≤ `tol`, branch-free. A matrix that is not finite goes to the scalar test
+/// (which lets it pass: NaN in, NaN out).
+#[inline(always)]
+fn passes<T: Real>(m: &[T; 9], tol: T) -> bool {
+    let (defect, det) = defect_det(&mat3(m));
+    all_finite(m) & !(det <= T::ZERO || defect > tol)
+}
 
 /// [`rotation_test`] at this tolerance.
 struct Valid<T>(T);
@@ -23,11 +36,85 @@ impl<T: Real> Lane<T, 9, 0, 0, 0> for Valid<T> {
     type Error = Invalid<T>;
     #[inline(always)]
     fn fast(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> ([T; 0], bool) {
-        let (defect, det) = defect_det(&mat3(m));
-        ([], all_finite(m) & !(det <= T::ZERO || defect > self.0))
+        ([], passes(m, self.0))
     }
     fn slow(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> Result<[T; 0], Invalid<T>> {
         rotation_test(&mat3(m), self.0).map(|()| [])
+    }
+}
+
+/// The infallible kernel `K` with [`rotation_test`] at tolerance `.1` of its first input
+/// (`BOTH = false`) or of its first two (`true`), both 3×3 matrices: the element function
+/// `validated(a)?; validated(b)?; k(a, b, c)` of `check="raise"`. The test runs in
+/// `accept`'s lane loop over the block `fast` read; `slow` tests in the element function's
+/// order (the first input, then the second) and then runs `K`'s scalar function, so a batch
+/// fails at the same element with the same error as a loop of the element function.
+pub(crate) struct Checked<'a, K, T, const BOTH: bool>(pub &'a K, pub T);
+
+impl<T: Real, K, const B: usize, const C: usize, const M: usize> Lane<T, 9, B, C, M>
+    for Checked<'_, K, T, false>
+where
+    K: Lane<T, 9, B, C, M, Error = Infallible>,
+{
+    type Error = Invalid<T>;
+    #[inline(always)]
+    fn fast(&self, a: &[T; 9], b: &[T; B], c: &[T; C]) -> ([T; M], bool) {
+        self.0.fast(a, b, c)
+    }
+    #[inline(always)]
+    fn accept(&self, a: &[T; 9], b: &[T; B], c: &[T; C]) -> bool {
+        self.0.accept(a, b, c) & passes(a, self.1)
+    }
+    fn slow(&self, a: &[T; 9], b: &[T; B], c: &[T; C]) -> Result<[T; M], Invalid<T>> {
+        rotation_test(&mat3(a), self.1)?;
+        let Ok(v) = self.0.slow(a, b, c);
+        Ok(v)
+    }
+}
+
+impl<T: Real, K, const C: usize, const M: usize> Lane<T, 9, 9, C, M> for Checked<'_, K, T, true>
+where
+    K: Lane<T, 9, 9, C, M, Error = Infallible>,
+{
+    type Error = Invalid<T>;
+    #[inline(always)]
+    fn fast(&self, a: &[T; 9], b: &[T; 9], c: &[T; C]) -> ([T; M], bool) {
+        self.0.fast(a, b, c)
+    }
+    #[inline(always)]
+    fn accept(&self, a: &[T; 9], b: &[T; 9], c: &[T; C]) -> bool {
+        self.0.accept(a, b, c) & passes(a, self.1) & passes(b, self.1)
+    }
+    fn slow(&self, a: &[T; 9], b: &[T; 9], c: &[T; C]) -> Result<[T; M], Invalid<T>> {
+        rotation_test(&mat3(a), self.1)?;
+        rotation_test(&mat3(b), self.1)?;
+        let Ok(v) = self.0.slow(a, b, c);
+        Ok(v)
+    }
+}
+
+/// `k` over a slice of matrices, with the rotation test at `tol` fused in when given (the
+/// first failure stops it, every result before it written).
+#[inline(always)]
+pub(crate) fn checked1<T, K, const L: usize, const M: usize>(
+    k: &K,
+    r: &[[T; 9]],
+    out: &mut [[T; M]],
+    tol: Option<T>,
+) -> Result<(), (usize, Invalid<T>)>
+where
+    T: Real,
+    K: Lane<T, 9, 0, 0, M, Error = Infallible>,
+{
+    let n = r.len();
+    match tol {
+        None => {
+            blocks1::<T, _, L, 9, M>(k, r, out);
+            Ok(())
+        }
+        Some(t) => {
+            blocks::<T, _, L, 9, 0, 0, M>(&Checked::<_, T, false>(k, t), r, none(n), none(n), out)
+        }
     }
 }
 
@@ -44,6 +131,29 @@ kernel! {
     pub(crate) fn test_slice<T>(r: &[Mat3<T>], tol: T) -> Result<(), (usize, Invalid<T>)>
         = test_blocks in test_builds,
         lanes f32/f64: baseline 8/4, avx2 16/8, avx512 32/16,
+}
+
+/// Test support of the checked kernels.
+#[cfg(test)]
+pub(crate) mod testing {
+    use super::*;
+    use crate::simd::testing::assert_bitwise;
+
+    /// Asserts a checked kernel's outcome `got` (results in `out`) against a loop of its element
+    /// function `want` (the rotation test of each matrix argument, then the function): the same
+    /// first failure, index and error, and bitwise `want`'s results before it.
+    pub(crate) fn assert_checked<T: Real, const M: usize>(
+        got: Result<(), (usize, Invalid<T>)>,
+        out: &[[T; M]],
+        want: impl Fn(usize) -> Result<[T; M], Invalid<T>>,
+        what: &str,
+    ) {
+        let n = out.len();
+        let first = (0..n).find_map(|i| want(i).err().map(|e| (i, e)));
+        assert_eq!(got.err(), first, "{what} n={n}");
+        let upto = first.map_or(n, |(i, _)| i);
+        assert_bitwise(&out[..upto], |i| want(i).unwrap(), what);
+    }
 }
 
 #[cfg(test)]

@@ -8,6 +8,8 @@
 //!   `kernels_group.rs`: the products aᵀb into a buffer of 64, then the angle kernel over them
 //!   (each stage is its scalar function bitwise, so the whole is).
 //! * approx_equal: the distance kernel into a buffer, then `θ ≤ atol` per element.
+//! * checked (`check="raise"`): both matrices tested in the product stage
+//!   (`kernels_group::products`), stopping at the first failure.
 //! * equivalent: the angle of q₁*·q₂ from the half-angle quaternions (Solà et al. eq. 109) by
 //!   `equivalence::angle_fast` (exp's polynomial sin/cos, the polynomial atan), compared with
 //!   the tolerance in the lane (1 or 0), then turned into bools.
@@ -27,9 +29,9 @@
 
 use core::convert::Infallible;
 
+use super::kernels_group::{CheckResult, good, products};
 use super::{Mat3, Vec3, equivalence, group, log};
 use crate::Real;
-use crate::linalg::matmul_tn;
 use crate::simd::{CHUNK, Flat, Lane, blocks1, blocks2, kernel, mat3};
 
 /// The angle of a relative rotation, [`group::relative_angle`].
@@ -67,21 +69,28 @@ impl<T: Real> Lane<T, 3, 3, 0, 1> for Equivalent<T> {
     }
 }
 
-/// Distance by chunks: the products aᵀb into a buffer, then the angle kernel on them.
+/// Distance by chunks: the products aᵀb into a buffer (`a`, `b` tested first with `tol`), then
+/// the angle kernel on them.
 #[inline(always)]
-fn distance_blocks<T: Real, const L: usize>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [T]) {
+fn distance_blocks<T: Real, const L: usize>(
+    a: &[Mat3<T>],
+    b: &[Mat3<T>],
+    out: &mut [T],
+    tol: Option<T>,
+) -> CheckResult<T> {
     let mut p = [[[T::ZERO; 3]; 3]; CHUNK];
-    for ((a, b), out) in a
+    for (base, ((a, b), out)) in a
         .chunks(CHUNK)
         .zip(b.chunks(CHUNK))
         .zip(out.chunks_mut(CHUNK))
+        .enumerate()
     {
-        let p = &mut p[..a.len()];
-        for ((pi, ai), bi) in p.iter_mut().zip(a).zip(b) {
-            *pi = matmul_tn(ai, bi);
-        }
-        blocks1::<T, _, L, 9, 1>(&Angle, p.flat(), out.as_chunks_mut::<1>().0);
+        let r = products::<T, L, true>(a, b, &mut p[..a.len()], tol);
+        let n = good(&r, a.len());
+        blocks1::<T, _, L, 9, 1>(&Angle, p[..n].flat(), out[..n].as_chunks_mut::<1>().0);
+        r.map_err(|(i, e)| (base * CHUNK + i, e))?;
     }
+    Ok(())
 }
 
 /// approx_equal by chunks: the distance kernel into a buffer, then the comparison.
@@ -91,19 +100,24 @@ fn approx_equal_blocks<T: Real, const L: usize>(
     b: &[Mat3<T>],
     out: &mut [bool],
     atol: T,
-) {
+    tol: Option<T>,
+) -> CheckResult<T> {
     let mut d = [T::ZERO; CHUNK];
-    for ((a, b), out) in a
+    for (base, ((a, b), out)) in a
         .chunks(CHUNK)
         .zip(b.chunks(CHUNK))
         .zip(out.chunks_mut(CHUNK))
+        .enumerate()
     {
         let d = &mut d[..a.len()];
-        distance_blocks::<T, L>(a, b, d);
-        for (o, &t) in out.iter_mut().zip(d.iter()) {
+        let r = distance_blocks::<T, L>(a, b, d, tol);
+        let n = good(&r, a.len());
+        for (o, &t) in out[..n].iter_mut().zip(d.iter()) {
             *o = t <= atol;
         }
+        r.map_err(|(i, e)| (base * CHUNK + i, e))?;
     }
+    Ok(())
 }
 
 /// equivalent by chunks: the lane decisions (1 or 0) into a buffer, then bools.
@@ -129,16 +143,18 @@ fn equivalent_blocks<T: Real, const L: usize>(
 }
 
 kernel! {
-    /// `out[i] = distance(a[i], b[i])` for equal-length slices.
-    pub(crate) fn distance_slice<T>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [T]) -> ()
+    /// `out[i] = distance(a[i], b[i])` for equal-length slices, both tested first when `tol`
+    /// is given (the first failure stops it).
+    pub(crate) fn distance_slice<T>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [T], tol: Option<T>)
+        -> CheckResult<T>
         = distance_blocks in distance_builds,
         lanes f32/f64: baseline 16/8, avx2 16/8, avx512 32/16,
 }
 
 kernel! {
-    /// `out[i] = approx_equal(a[i], b[i], Some(atol))`.
-    pub(crate) fn approx_equal_slice<T>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [bool], atol: T)
-        -> ()
+    /// `out[i] = approx_equal(a[i], b[i], Some(atol))`, both tested first when `tol` is given.
+    pub(crate) fn approx_equal_slice<T>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [bool], atol: T,
+        tol: Option<T>) -> CheckResult<T>
         = approx_equal_blocks in approx_equal_builds,
         lanes f32/f64: baseline 16/8, avx2 16/8, avx512 32/16,
 }
@@ -157,7 +173,10 @@ mod tests {
     //! matrices and vectors with tiny, huge, NaN, ∞ and half-turn lanes at every position of
     //! the blocks and chunks.
     use super::*;
-    use crate::simd::testing::{assert_bitwise, lengths, matrices, vectors};
+    use crate::linalg::matmul_tn;
+    use crate::simd::testing::{lengths, matrices, vectors};
+    use crate::so3::check::rotation_test;
+    use crate::so3::kernels_check::testing::assert_checked;
 
     fn check_type<T: Real>() {
         for n in lengths() {
@@ -185,18 +204,47 @@ mod tests {
             );
             let mut d = vec![T::ZERO; n];
             let mut e = vec![false; n];
-            for (x, y) in [(&a, &b), (&b, &a), (&c, &b), (&b, &c)] {
-                for (name, f) in distance_builds::all::<T>() {
-                    f(x, y, &mut d);
-                    let want = |i: usize| [super::super::distance(&x[i], &y[i])];
-                    assert_bitwise(d.as_chunks::<1>().0, want, &format!("distance {name}"));
-                }
-                for (name, f) in approx_equal_builds::all::<T>() {
-                    for atol in [T::from_f64(1e-3), T::ZERO, T::from_f64(3.0)] {
-                        f(x, y, &mut e, atol);
-                        for i in 0..n {
-                            let want = super::super::approx_equal(&x[i], &y[i], Some(atol));
-                            assert_eq!(e[i], want, "approx_equal {name} i={i}");
+            let tested = |x: &Mat3<T>, y: &Mat3<T>, tol: Option<T>| match tol {
+                Some(t) => rotation_test(x, t).and_then(|()| rotation_test(y, t)),
+                None => Ok(()),
+            };
+            // One bad matrix, the last: a failure in a later chunk than the first.
+            let mut late = b.clone();
+            if let Some(m) = late.last_mut() {
+                *m = m.map(|row| row.map(|x| -x));
+            }
+            for (x, y) in [
+                (&a, &b),
+                (&b, &a),
+                (&c, &b),
+                (&b, &c),
+                (&b, &late),
+                (&late, &b),
+            ] {
+                for tol in [None, Some(T::ROTATION_TOL)] {
+                    for (name, f) in distance_builds::all::<T>() {
+                        let got = f(x, y, &mut d, tol);
+                        let want = |i: usize| {
+                            tested(&x[i], &y[i], tol)
+                                .map(|()| [super::super::distance(&x[i], &y[i])])
+                        };
+                        let d = d.as_chunks::<1>().0;
+                        assert_checked(got, d, want, &format!("distance {name} {tol:?}"));
+                    }
+                    for (name, f) in approx_equal_builds::all::<T>() {
+                        for atol in [T::from_f64(1e-3), T::ZERO, T::from_f64(3.0)] {
+                            let got = f(x, y, &mut e, atol, tol);
+                            let want = |i: usize| {
+                                tested(&x[i], &y[i], tol).map(|()| {
+                                    let e = super::super::approx_equal(&x[i], &y[i], Some(atol));
+                                    [if e { T::ONE } else { T::ZERO }]
+                                })
+                            };
+                            let e: Vec<[T; 1]> = e
+                                .iter()
+                                .map(|&b| [if b { T::ONE } else { T::ZERO }])
+                                .collect();
+                            assert_checked(got, &e, want, &format!("approx_equal {name}"));
                         }
                     }
                 }

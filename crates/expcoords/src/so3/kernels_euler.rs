@@ -20,7 +20,9 @@ use core::convert::Infallible;
 use super::davenport::{
     Davenport, from_davenport_fast, from_davenport_slow, to_davenport_fast, to_davenport_slow,
 };
-use super::{Mat3, Vec3};
+use super::kernels_check::checked1;
+use super::kernels_group::good;
+use super::{Invalid, Mat3, Vec3};
 use crate::Real;
 use crate::simd::{CHUNK, Flat, Lane, blocks1, kernel, m9, mat3};
 
@@ -55,25 +57,29 @@ impl<T: Real> Lane<T, 9, 0, 0, 4> for ToDavenport<'_, T> {
     }
 }
 
-/// to_davenport by chunks: angles and flags into a buffer, then the angles out; whether any
-/// element was exactly at the lock.
+/// to_davenport by chunks: angles and flags into a buffer (each matrix tested first with
+/// `tol`, `kernels_check::checked1`), then the angles out; whether any element was exactly at
+/// the lock, or the first element that is not a rotation (the angles before it written).
 #[inline(always)]
 fn to_davenport_blocks<T: Real, const L: usize>(
     frame: &Davenport<T>,
     r: &[Mat3<T>],
     out: &mut [Vec3<T>],
-) -> bool {
+    tol: Option<T>,
+) -> Result<bool, (usize, Invalid<T>)> {
     let mut buf = [[T::ZERO; 4]; CHUNK];
     let mut locked = false;
-    for (r, out) in r.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
+    for (base, (r, out)) in r.chunks(CHUNK).zip(out.chunks_mut(CHUNK)).enumerate() {
         let buf = &mut buf[..r.len()];
-        blocks1::<T, _, L, 9, 4>(&ToDavenport(frame), r.flat(), buf);
-        for (o, b) in out.iter_mut().zip(buf.iter()) {
+        let res = checked1::<T, _, L, 4>(&ToDavenport(frame), r.flat(), buf, tol);
+        let n = good(&res, r.len());
+        for (o, b) in out[..n].iter_mut().zip(buf.iter()) {
             *o = [b[0], b[1], b[2]];
             locked |= b[3] == T::ONE;
         }
+        res.map_err(|(i, e)| (base * CHUNK + i, e))?;
     }
-    locked
+    Ok(locked)
 }
 
 #[inline(always)]
@@ -94,9 +100,10 @@ kernel! {
 }
 
 kernel! {
-    /// `out[i] = to_davenport(r[i], frame)`; whether any element is exactly at the lock.
+    /// `out[i] = to_davenport(r[i], frame)`, `r[i]` tested first when `tol` is given; whether
+    /// any element is exactly at the lock, or the first failure.
     pub(crate) fn to_davenport_slice<T>(frame: &Davenport<T>, r: &[Mat3<T>],
-        out: &mut [Vec3<T>]) -> bool
+        out: &mut [Vec3<T>], tol: Option<T>) -> Result<bool, (usize, Invalid<T>)>
         = to_davenport_blocks in to_davenport_builds,
         lanes f32/f64: baseline 8/4, avx2 16/8, avx512 32/16,
 }
@@ -108,6 +115,8 @@ mod tests {
     //! of both orders and a general Davenport frame.
     use super::*;
     use crate::simd::testing::{angles, assert_bitwise, lengths, matrices};
+    use crate::so3::check::rotation_test;
+    use crate::so3::kernels_check::testing::assert_checked;
 
     fn check_type<T: Real>() {
         let s = T::from_f64(0.5f64.sqrt());
@@ -146,12 +155,26 @@ mod tests {
                     .iter()
                     .map(|x| super::super::from_davenport(f, x))
                     .collect();
-                for m in [&r, &lock] {
+                // One bad matrix, the last: a failure in a later chunk than the first.
+                let mut late = lock.clone();
+                if let Some(m) = late.last_mut() {
+                    *m = m.map(|row| row.map(|x| x * T::from_f64(1.5)));
+                }
+                for m in [&r, &lock, &late] {
                     for (name, k) in to_davenport_builds::all::<T>() {
-                        let locked = k(f, m, &mut v);
+                        let locked = k(f, m, &mut v, None).unwrap();
                         let want = |i: usize| super::super::to_davenport_locked(&m[i], f);
                         assert_bitwise(&v, |i| want(i).0, &format!("to_davenport {name}"));
                         assert_eq!(locked, (0..n).any(|i| want(i).1), "{name} n={n}");
+                        let tol = T::ROTATION_TOL;
+                        let got = k(f, m, &mut v, Some(tol));
+                        let want = |i: usize| rotation_test(&m[i], tol).map(|()| want(i));
+                        let angles = |i: usize| want(i).map(|a| a.0);
+                        let what = format!("to_davenport checked {name}");
+                        if let Ok(l) = got {
+                            assert_eq!(l, (0..n).any(|i| want(i).unwrap().1), "{what}");
+                        }
+                        assert_checked(got.map(drop), &v, angles, &what);
                     }
                 }
                 for (name, k) in from_davenport_builds::all::<T>() {

@@ -13,15 +13,25 @@
 //! badly (measured f64 minus 21.9 → 16.4 ns, slerp 130 → 40 ns, in-cache, AVX2). Each stage is
 //! its scalar function bitwise, so the whole is.
 //!
+//! The checked forms (`check="raise"`, a tolerance given) test both matrices in the product
+//! stage ([`products`], the rotation test fused in by `kernels_check::Checked`) and stop at the
+//! first element whose test fails, with every result before it written.
+//!
 //! Lane counts were measured single-thread in-cache on the development machine (AVX2, 2 shared
 //! cores; `examples/kernel_timing.rs`).
 
 use core::convert::Infallible;
 
-use super::{Mat3, Vec3, exp};
+use super::kernels_check::Checked;
+use super::{Invalid, Mat3, Vec3, exp};
 use crate::Real;
 use crate::linalg::{matmul, matmul_tn};
-use crate::simd::{CHUNK, Flat, Lane, all_finite, blocks1, blocks2, kernel, m9, mat3};
+use crate::simd::{
+    CHUNK, Flat, Lane, all_finite, blocks, blocks1, blocks2, kernel, m9, mat3, none,
+};
+
+/// The result of a checked kernel: the first element that is not a rotation, with why.
+pub(crate) type CheckResult<T> = Result<(), (usize, Invalid<T>)>;
 
 /// [`super::compose`].
 struct Compose;
@@ -99,6 +109,67 @@ impl<T: Real> Lane<T, 9, 3, 0, 9> for Plus {
     }
 }
 
+/// The relative rotation of the staged kernels: `aᵀb` (`AB`) or `bᵀa`, by [`matmul_tn`].
+struct Tn<const AB: bool>;
+
+impl<T: Real, const AB: bool> Lane<T, 9, 9, 0, 9> for Tn<AB> {
+    type Error = Infallible;
+    #[inline(always)]
+    fn fast(&self, a: &[T; 9], b: &[T; 9], _: &[T; 0]) -> ([T; 9], bool) {
+        (self.product(a, b), true)
+    }
+    fn slow(&self, a: &[T; 9], b: &[T; 9], _: &[T; 0]) -> Result<[T; 9], Infallible> {
+        Ok(self.product(a, b))
+    }
+}
+
+impl<const AB: bool> Tn<AB> {
+    #[inline(always)]
+    fn product<T: Real>(&self, a: &[T; 9], b: &[T; 9]) -> [T; 9] {
+        let (a, b) = (mat3(a), mat3(b));
+        m9(&if AB {
+            matmul_tn(&a, &b)
+        } else {
+            matmul_tn(&b, &a)
+        })
+    }
+}
+
+/// The first stage of minus, slerp and distance: `p[i] = aᵢᵀbᵢ` (`AB`) or `bᵢᵀaᵢ`. With a
+/// tolerance, `aᵢ` and then `bᵢ` are tested first (`check="raise"`, on the block machinery);
+/// the first failure stops it, with `p` written before it. Unchecked, a plain loop (the
+/// products need no fix-up lanes).
+#[inline(always)]
+pub(crate) fn products<T: Real, const L: usize, const AB: bool>(
+    a: &[Mat3<T>],
+    b: &[Mat3<T>],
+    p: &mut [Mat3<T>],
+    tol: Option<T>,
+) -> CheckResult<T> {
+    match tol {
+        None => {
+            for ((pi, ai), bi) in p.iter_mut().zip(a).zip(b) {
+                *pi = if AB {
+                    matmul_tn(ai, bi)
+                } else {
+                    matmul_tn(bi, ai)
+                };
+            }
+            Ok(())
+        }
+        Some(t) => {
+            let k = Checked::<_, T, true>(&Tn::<AB>, t);
+            blocks::<T, _, L, 9, 9, 0, 9>(&k, a.flat(), b.flat(), none(a.len()), p.flat_mut())
+        }
+    }
+}
+
+/// How many elements of a stage are good: all, or those before the first failure.
+#[inline(always)]
+pub(crate) fn good<T>(r: &CheckResult<T>, n: usize) -> usize {
+    r.as_ref().map_or_else(|&(i, _)| i, |()| n)
+}
+
 #[inline(always)]
 fn compose_blocks<T: Real, const L: usize>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Mat3<T>]) {
     blocks2::<T, _, L, 9, 9, 9>(&Compose, a.flat(), b.flat(), out.flat_mut())
@@ -124,53 +195,69 @@ fn plus_blocks<T: Real, const L: usize>(r: &[Mat3<T>], w: &[Vec3<T>], out: &mut 
     blocks2::<T, _, L, 9, 3, 9>(&Plus, r.flat(), w, out.flat_mut())
 }
 
-/// Minus by chunks: the products bᵀa into a buffer, then the log kernel on them.
+/// Minus by chunks: the products bᵀa into a buffer (`a`, `b` tested first with `tol`), then
+/// the log kernel on them.
 #[inline(always)]
-fn minus_blocks<T: Real, const L: usize>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Vec3<T>]) {
+fn minus_blocks<T: Real, const L: usize>(
+    a: &[Mat3<T>],
+    b: &[Mat3<T>],
+    out: &mut [Vec3<T>],
+    tol: Option<T>,
+) -> CheckResult<T> {
     let mut p = [[[T::ZERO; 3]; 3]; CHUNK];
-    for ((a, b), out) in a
+    for (base, ((a, b), out)) in a
         .chunks(CHUNK)
         .zip(b.chunks(CHUNK))
         .zip(out.chunks_mut(CHUNK))
+        .enumerate()
     {
         let p = &mut p[..a.len()];
-        for ((pi, ai), bi) in p.iter_mut().zip(a).zip(b) {
-            *pi = matmul_tn(bi, ai);
-        }
-        super::kernels::log_blocks::<T, L>(p, out, None).unwrap_or(());
+        let r = products::<T, L, false>(a, b, p, tol);
+        let n = good(&r, a.len());
+        super::kernels::log_blocks::<T, L>(&p[..n], &mut out[..n], None).unwrap_or(());
+        r.map_err(|(i, e)| (base * CHUNK + i, e))?;
     }
+    Ok(())
 }
 
-/// Slerp by chunks: log of r1ᵀr2 (the minus kernel), scaled by t, then r1·exp (the plus
-/// kernel); the endpoints t = 0 and t = 1 are then set as the scalar function returns them.
-/// Each stage is its scalar function bitwise, so the whole is (non-finite input reaches every
-/// entry through both stages, as in the scalar function's test).
+/// Slerp by chunks: log of r1ᵀr2 (as minus; `a`, `b` tested first with `tol`), scaled by t,
+/// then r1·exp (the plus kernel); the endpoints t = 0 and t = 1 are then set as the scalar
+/// function returns them. Each stage is its scalar function bitwise, so the whole is
+/// (non-finite input reaches every entry through both stages, as in the scalar function's
+/// test).
 #[inline(always)]
 fn slerp_blocks<T: Real, const L: usize>(
     a: &[Mat3<T>],
     b: &[Mat3<T>],
     t: &[T],
     out: &mut [Mat3<T>],
-) {
+    tol: Option<T>,
+) -> CheckResult<T> {
+    let mut p = [[[T::ZERO; 3]; 3]; CHUNK];
     let mut w = [[T::ZERO; 3]; CHUNK];
-    for (((a, b), t), out) in a
+    for (base, (((a, b), t), out)) in a
         .chunks(CHUNK)
         .zip(b.chunks(CHUNK))
         .zip(t.chunks(CHUNK))
         .zip(out.chunks_mut(CHUNK))
+        .enumerate()
     {
-        let w = &mut w[..a.len()];
-        minus_blocks::<T, L>(b, a, w);
+        let r = products::<T, L, true>(a, b, &mut p[..a.len()], tol);
+        let n = good(&r, a.len());
+        let (w, t, out) = (&mut w[..n], &t[..n], &mut out[..n]);
+        super::kernels::log_blocks::<T, L>(&p[..n], w, None).unwrap_or(());
         for (wi, &ti) in w.iter_mut().zip(t) {
             *wi = [ti * wi[0], ti * wi[1], ti * wi[2]];
         }
-        plus_blocks::<T, L>(a, w, out);
+        plus_blocks::<T, L>(&a[..n], w, out);
         for (k, &ti) in t.iter().enumerate() {
             if ti == T::ZERO || ti == T::ONE {
                 out[k] = super::slerp(&a[k], &b[k], ti);
             }
         }
+        r.map_err(|(i, e)| (base * CHUNK + i, e))?;
     }
+    Ok(())
 }
 
 kernel! {
@@ -209,15 +296,19 @@ kernel! {
 }
 
 kernel! {
-    /// `out[i] = minus(a[i], b[i])`.
-    pub(crate) fn minus_slice<T>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Vec3<T>]) -> ()
+    /// `out[i] = minus(a[i], b[i])`, both tested first when `tol` is given (the first failure
+    /// stops it).
+    pub(crate) fn minus_slice<T>(a: &[Mat3<T>], b: &[Mat3<T>], out: &mut [Vec3<T>],
+        tol: Option<T>) -> CheckResult<T>
         = minus_blocks in minus_builds,
         lanes f32/f64: baseline 16/8, avx2 16/8, avx512 32/16,
 }
 
 kernel! {
-    /// `out[i] = slerp(a[i], b[i], t[i])`.
-    pub(crate) fn slerp_slice<T>(a: &[Mat3<T>], b: &[Mat3<T>], t: &[T], out: &mut [Mat3<T>]) -> ()
+    /// `out[i] = slerp(a[i], b[i], t[i])`, `a[i]` and `b[i]` tested first when `tol` is given
+    /// (the first failure stops it).
+    pub(crate) fn slerp_slice<T>(a: &[Mat3<T>], b: &[Mat3<T>], t: &[T], out: &mut [Mat3<T>],
+        tol: Option<T>) -> CheckResult<T>
         = slerp_blocks in slerp_builds,
         lanes f32/f64: baseline 8/8, avx2 16/8, avx512 32/16,
 }
@@ -227,6 +318,8 @@ mod tests {
     //! Every compiled build against the scalar functions, bitwise (see `kernels.rs`).
     use super::*;
     use crate::simd::testing::{assert_bitwise, lengths, matrices, uniform, vectors};
+    use crate::so3::check::rotation_test;
+    use crate::so3::kernels_check::testing::assert_checked;
 
     fn check_type<T: Real>() {
         for n in lengths() {
@@ -270,17 +363,44 @@ mod tests {
                 let want = |i: usize| m9(&super::super::plus(&b[i], &w[i]));
                 assert_bitwise(m.flat::<9>(), want, &format!("plus {name}"));
             }
-            for (name, f) in minus_builds::all::<T>() {
-                f(&a, &b, &mut v);
-                let want = |i: usize| super::super::minus(&a[i], &b[i]);
-                assert_bitwise(&v, want, &format!("minus {name}"));
-            }
+            let tested = |x: &Mat3<T>, y: &Mat3<T>, tol: Option<T>| match tol {
+                Some(t) => rotation_test(x, t).and_then(|()| rotation_test(y, t)),
+                None => Ok(()),
+            };
             let c = matrices::<T>(n, seed + 5, None);
-            for (name, f) in slerp_builds::all::<T>() {
-                for (x, y) in [(&a, &c), (&c, &b), (&c, &a)] {
-                    f(x, y, &t, &mut m);
-                    let want = |i: usize| m9(&super::super::slerp(&x[i], &y[i], t[i]));
-                    assert_bitwise(m.flat::<9>(), want, &format!("slerp {name}"));
+            let d = matrices::<T>(n, seed + 6, Some((n % 4) as u8));
+            // One bad matrix, the last: a failure in a later chunk than the first.
+            let mut late = c.clone();
+            if let Some(m) = late.last_mut() {
+                *m = m.map(|row| row.map(|x| x * T::from_f64(1.5)));
+            }
+            for tol in [None, Some(T::ROTATION_TOL)] {
+                for (x, y) in [(&a, &b), (&c, &d), (&d, &c), (&c, &late), (&late, &c)] {
+                    for (name, f) in minus_builds::all::<T>() {
+                        let got = f(x, y, &mut v, tol);
+                        let want = |i: usize| {
+                            tested(&x[i], &y[i], tol).map(|()| super::super::minus(&x[i], &y[i]))
+                        };
+                        assert_checked(got, &v, want, &format!("minus {name} {tol:?}"));
+                    }
+                }
+                for (x, y) in [
+                    (&a, &c),
+                    (&c, &b),
+                    (&c, &a),
+                    (&c, &d),
+                    (&d, &c),
+                    (&c, &late),
+                ] {
+                    for (name, f) in slerp_builds::all::<T>() {
+                        let got = f(x, y, &t, &mut m, tol);
+                        let want = |i: usize| {
+                            tested(&x[i], &y[i], tol)
+                                .map(|()| m9(&super::super::slerp(&x[i], &y[i], t[i])))
+                        };
+                        let what = format!("slerp {name} {tol:?}");
+                        assert_checked(got, m.flat::<9>(), want, &what);
+                    }
                 }
             }
         }

@@ -10,10 +10,13 @@
 //! functions' scaled norms are exact there). No new approximation except in
 //! [`super::quat_from_rotvec`], whose fast path is exp's (polynomial sin/cos), and in
 //! [`super::rotvec_from_quat`], whose is log's θ/|v| with the finer polynomial atan; every lane
-//! is bitwise the scalar function.
+//! is bitwise the scalar function. Matrix → parameters take `check="raise"`'s rotation test
+//! fused in (`kernels_check::checked1`) when given a tolerance.
 
 use core::convert::Infallible;
 
+use super::kernels_check::checked1;
+use super::kernels_group::CheckResult;
 use super::quat_matrix::{matrix, shepperd_fast};
 use super::quaternion::rotvec_from_quat_fast;
 use super::{Invalid, Mat3, Quat, Vec3, exp};
@@ -185,11 +188,16 @@ impl<T: Real> Lane<T, 3, 0, 0, 9> for FromGibbs {
 }
 
 #[inline(always)]
-fn to_quat_blocks<T: Real, const L: usize>(r: &[Mat3<T>], out: &mut [Quat<T>], canonical: bool) {
+fn to_quat_blocks<T: Real, const L: usize>(
+    r: &[Mat3<T>],
+    out: &mut [Quat<T>],
+    canonical: bool,
+    tol: Option<T>,
+) -> CheckResult<T> {
     if canonical {
-        blocks1::<T, _, L, 9, 4>(&ToQuat::<true>, r.flat(), out)
+        checked1::<T, _, L, 4>(&ToQuat::<true>, r.flat(), out, tol)
     } else {
-        blocks1::<T, _, L, 9, 4>(&ToQuat::<false>, r.flat(), out)
+        checked1::<T, _, L, 4>(&ToQuat::<false>, r.flat(), out, tol)
     }
 }
 
@@ -226,10 +234,15 @@ pub(crate) enum ToVector {
 }
 
 #[inline(always)]
-fn to_vector_blocks<T: Real, const L: usize>(r: &[Mat3<T>], out: &mut [Vec3<T>], to: ToVector) {
+fn to_vector_blocks<T: Real, const L: usize>(
+    r: &[Mat3<T>],
+    out: &mut [Vec3<T>],
+    to: ToVector,
+    tol: Option<T>,
+) -> CheckResult<T> {
     match to {
-        ToVector::Mrp => blocks1::<T, _, L, 9, 3>(&ToMrp, r.flat(), out),
-        ToVector::Gibbs => blocks1::<T, _, L, 9, 3>(&ToGibbs, r.flat(), out),
+        ToVector::Mrp => checked1::<T, _, L, 3>(&ToMrp, r.flat(), out, tol),
+        ToVector::Gibbs => checked1::<T, _, L, 3>(&ToGibbs, r.flat(), out, tol),
     }
 }
 
@@ -242,8 +255,10 @@ fn from_vector_blocks<T: Real, const L: usize>(p: &[Vec3<T>], out: &mut [Mat3<T>
 }
 
 kernel! {
-    /// `out[i] = to_quat(r[i], canonical)`.
-    pub(crate) fn to_quat_slice<T>(r: &[Mat3<T>], out: &mut [Quat<T>], canonical: bool) -> ()
+    /// `out[i] = to_quat(r[i], canonical)`, `r[i]` tested first when `tol` is given (the first
+    /// failure stops it).
+    pub(crate) fn to_quat_slice<T>(r: &[Mat3<T>], out: &mut [Quat<T>], canonical: bool,
+        tol: Option<T>) -> CheckResult<T>
         = to_quat_blocks in to_quat_builds,
         lanes f32/f64: baseline 8/4, avx2 16/8, avx512 32/16,
 }
@@ -272,8 +287,9 @@ kernel! {
 }
 
 kernel! {
-    /// `out[i]` = the MRP or Gibbs vector of `r[i]`.
-    pub(crate) fn to_vector_slice<T>(r: &[Mat3<T>], out: &mut [Vec3<T>], to: ToVector) -> ()
+    /// `out[i]` = the MRP or Gibbs vector of `r[i]`, `r[i]` tested first when `tol` is given.
+    pub(crate) fn to_vector_slice<T>(r: &[Mat3<T>], out: &mut [Vec3<T>], to: ToVector,
+        tol: Option<T>) -> CheckResult<T>
         = to_vector_blocks in to_vector_builds,
         lanes f32/f64: baseline 8/4, avx2 16/8, avx512 32/16,
 }
@@ -290,6 +306,8 @@ mod tests {
     //! Every compiled build against the scalar functions, bitwise (see `kernels.rs`).
     use super::*;
     use crate::simd::testing::{assert_bitwise, lengths, matrices, vectors};
+    use crate::so3::check::rotation_test;
+    use crate::so3::kernels_check::testing::assert_checked;
 
     fn check_type<T: Real>() {
         for n in lengths() {
@@ -312,10 +330,25 @@ mod tests {
             let mut o4 = vec![[T::ZERO; 4]; n];
             let mut o3 = vec![[T::ZERO; 3]; n];
             let mut m = vec![[[T::ZERO; 3]; 3]; n];
-            for canonical in [true, false] {
-                for (name, f) in to_quat_builds::all::<T>() {
-                    f(&r, &mut o4, canonical);
-                    assert_bitwise(&o4, |i| super::super::to_quat(&r[i], canonical), name);
+            let tested = |m: &Mat3<T>, tol: Option<T>| tol.map_or(Ok(()), |t| rotation_test(m, t));
+            // One bad matrix, the last: a failure in a later block than the first.
+            let mut late = matrices::<T>(n, seed + 3, None);
+            if let Some(m) = late.last_mut() {
+                *m = m.map(|row| row.map(|x| x * T::from_f64(1.5)));
+            }
+            for (r, tol) in [
+                (&r, None),
+                (&r, Some(T::ROTATION_TOL)),
+                (&late, Some(T::ROTATION_TOL)),
+            ] {
+                for canonical in [true, false] {
+                    for (name, f) in to_quat_builds::all::<T>() {
+                        let got = f(r, &mut o4, canonical, tol);
+                        let want = |i| {
+                            tested(&r[i], tol).map(|()| super::super::to_quat(&r[i], canonical))
+                        };
+                        assert_checked(got, &o4, want, &format!("to_quat {name} {tol:?}"));
+                    }
                 }
             }
             for (name, f) in from_quat_builds::all::<T>() {
@@ -361,8 +394,15 @@ mod tests {
                 ),
             ] {
                 for (name, f) in to_vector_builds::all::<T>() {
-                    f(&r, &mut o3, to);
-                    assert_bitwise(&o3, |i| fr(&r[i]), name);
+                    for (r, tol) in [
+                        (&r, None),
+                        (&r, Some(T::ROTATION_TOL)),
+                        (&late, Some(T::ROTATION_TOL)),
+                    ] {
+                        let got = f(r, &mut o3, to, tol);
+                        let want = |i| tested(&r[i], tol).map(|()| fr(&r[i]));
+                        assert_checked(got, &o3, want, &format!("to_vector {name} {tol:?}"));
+                    }
                 }
                 for (name, f) in from_vector_builds::all::<T>() {
                     f(&p, &mut m, to);

@@ -231,25 +231,51 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
         (0..n).all(|i| same(&o9[i], &so3::plus(&a[i], &vs[i]))),
         "batch::plus"
     );
-    batch::minus(&a, &b, &mut o3).unwrap();
+    batch::minus(&a, &b, &mut o3, Check::Unchecked).unwrap();
     check!(
         (0..n).all(|i| same(&o3[i], &so3::minus(&a[i], &b[i]))),
         "batch::minus"
     );
+    // check="raise": the first element where a[i] or then b[i] fails, values before it.
+    let c = Check::default();
+    let pair =
+        |i: usize| so3::validated(&a[i], c).and_then(|x| so3::validated(&b[i], c).map(|y| (x, y)));
+    let scalar: Vec<_> = (0..n)
+        .map(|i| pair(i).map(|(x, y)| so3::minus(&x, &y)))
+        .collect();
+    let res = batch::minus(&a, &b, &mut o3, c);
+    check!(
+        same_err(&res, &first_err(&scalar)),
+        "batch::minus checked error"
+    );
+    for (o, s) in o3.iter().zip(&scalar).take_while(|(_, s)| s.is_ok()) {
+        check!(same(o, s.as_ref().unwrap()), "batch::minus checked value");
+    }
+    let scalar: Vec<_> = (0..n)
+        .map(|i| so3::validated(&a[i], c).map(|x| so3::to_mrp(&x)))
+        .collect();
+    let res = batch::to_mrp(&a, &mut o3, c);
+    check!(
+        same_err(&res, &first_err(&scalar)),
+        "batch::to_mrp checked error"
+    );
+    for (o, s) in o3.iter().zip(&scalar).take_while(|(_, s)| s.is_ok()) {
+        check!(same(o, s.as_ref().unwrap()), "batch::to_mrp checked value");
+    }
     let mut o1 = vec![T::ZERO; n];
-    batch::distance(&a, &b, &mut o1).unwrap();
+    batch::distance(&a, &b, &mut o1, Check::Unchecked).unwrap();
     check!(
         (0..n).all(|i| same(&o1[i], &so3::distance(&a[i], &b[i]))),
         "batch::distance"
     );
-    batch::slerp(&a, &b, &ts, &mut o9).unwrap();
+    batch::slerp(&a, &b, &ts, &mut o9, Check::Unchecked).unwrap();
     check!(
         (0..n).all(|i| same(&o9[i], &so3::slerp(&a[i], &b[i], ts[i]))),
         "batch::slerp"
     );
     let mut o4 = vec![[T::ZERO; 4]; n];
     for canonical in [false, true] {
-        batch::to_quat(&a, &mut o4, canonical).unwrap();
+        batch::to_quat(&a, &mut o4, canonical, Check::Unchecked).unwrap();
         check!(
             (0..n).all(|i| same(&o4[i], &so3::to_quat(&a[i], canonical))),
             "batch::to_quat"
@@ -264,7 +290,7 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
     for (o, s) in o9.iter().zip(&scalar).take_while(|(_, s)| s.is_ok()) {
         check!(same(o, s.as_ref().unwrap()), "batch::from_quat value");
     }
-    batch::to_euler(&a, seq, &mut o3).unwrap();
+    batch::to_euler(&a, seq, &mut o3, Check::Unchecked).unwrap();
     check!(
         (0..n).all(|i| same(&o3[i], &so3::to_euler(&a[i], seq))),
         "batch::to_euler"
@@ -274,7 +300,7 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
         (0..n).all(|i| same(&o9[i], &so3::from_euler(seq, &vs[i]))),
         "batch::from_euler"
     );
-    batch::to_mrp(&a, &mut o3).unwrap();
+    batch::to_mrp(&a, &mut o3, Check::Unchecked).unwrap();
     check!(
         (0..n).all(|i| same(&o3[i], &so3::to_mrp(&a[i]))),
         "batch::to_mrp"
@@ -284,7 +310,7 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
         (0..n).all(|i| same(&o9[i], &so3::from_mrp(&vs[i]))),
         "batch::from_mrp"
     );
-    batch::to_gibbs(&a, &mut o3).unwrap();
+    batch::to_gibbs(&a, &mut o3, Check::Unchecked).unwrap();
     check!(
         (0..n).all(|i| same(&o3[i], &so3::to_gibbs(&a[i]))),
         "batch::to_gibbs"
@@ -296,7 +322,7 @@ fn toolkit_t<T: F>(rd: &mut Reader) {
     );
     if n > 0 {
         check!(
-            batch::slerp(&a, &b, &ts[1..], &mut o9).is_err(),
+            batch::slerp(&a, &b, &ts[1..], &mut o9, Check::Unchecked).is_err(),
             "batch::slerp length"
         );
         check!(
