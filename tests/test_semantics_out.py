@@ -43,24 +43,37 @@ def _out_shape(case: Case, batch: tuple[int, ...]) -> tuple[int, ...]:
     return batch + case.outs[0][0]
 
 
+def _outs(case: Case, batch: tuple[int, ...], make: Callable[..., np.ndarray]) -> Any:
+    """`out=` for the case: one array, or a tuple of one per result (as numpy's ufuncs of
+    several outputs, ``np.divmod(a, b, out=(q, r))``), each `make(shape)`."""
+    arrays = tuple(make(batch + core) for core, _ in case.outs)
+    return arrays[0] if len(arrays) == 1 else arrays
+
+
 @pytest.mark.parametrize("batch", [(), (5,), (2, 3), (0,)], ids=str)
 @pytest.mark.parametrize("dtype", [np.float64, np.float32], ids=["f64", "f32"])
 @out_cases
 def test_out_is_filled_and_returned(case, dtype, batch):
     x = case.inputs(rng_for("out", case.id, batch, dtype), batch, dtype)
-    ref = case(*x)[0]
+    refs = case(*x)
     # A boolean result (is_rotation, approx_equal, ...) takes a bool out.
-    kind = np.bool_ if np.asarray(ref).dtype == np.bool_ else dtype
-    out = np.full(_out_shape(case, batch), -7.0, dtype=kind)
-    res = case(*x, out=out)[0]
-    assert res is out
-    # A 0-d result is a numpy scalar without out= and the 0-d `out` with it (as numpy's ufuncs).
-    assert_same(out, ref if isinstance(ref, np.ndarray) else np.asarray(ref))
+    kind = np.bool_ if np.asarray(refs[0]).dtype == np.bool_ else dtype
+    out = _outs(case, batch, lambda s: np.full(s, -7.0, dtype=kind))
+    res = case(*x, out=out)
+    outs = out if isinstance(out, tuple) else (out,)
+    assert len(res) == len(outs) == len(refs)
+    for r, o, ref in zip(res, outs, refs, strict=True):
+        assert r is o
+        # A 0-d result is a numpy scalar without out= and the 0-d `out` with it (as ufuncs).
+        assert_same(o, ref if isinstance(ref, np.ndarray) else np.asarray(ref))
 
 
 @out_cases
 def test_out_wrong_shape_or_dtype_is_an_error(case):
     x = case.inputs(rng_for("outbad", case.id), (4,))
+    if len(case.outs) > 1:
+        _several_outs_wrong(case, x)
+        return
     shape = _out_shape(case, (4,))
     wrong_shapes = [shape[1:], (5, *shape[1:]), (4, 1, *shape[1:]), (*shape, 1), (4, 9)]
     for s in wrong_shapes:
@@ -81,6 +94,26 @@ def test_out_wrong_shape_or_dtype_is_an_error(case):
         case(*x, out=np.zeros(shape).tolist())
 
 
+def _several_outs_wrong(case: Case, x: tuple[np.ndarray, ...]) -> None:
+    """A function of several results: `out` must be a tuple of one right array per result."""
+    good = _outs(case, (4,), np.empty)
+    for bad in (good[0], list(good), good[:-1], (*good, np.empty(4))):
+        with pytest.raises((ValueError, TypeError)):
+            case(*x, out=bad)
+    for k, a in enumerate(good):
+        for wrong in (np.empty((5, *a.shape[1:])), np.empty(a.shape, np.float32)):
+            with pytest.raises((ValueError, TypeError)):
+                case(*x, out=(*good[:k], wrong, *good[k + 1 :]))
+        ro = np.zeros(a.shape)
+        ro.flags.writeable = False
+        keep = [np.full(b.shape, 5.0) for b in good]
+        with pytest.raises(ValueError):
+            case(*x, out=(*tuple(keep[:k]), ro, *tuple(keep[k + 1 :])))
+        # Every out array is checked before any is written.
+        assert all(np.all(b == 5.0) for j, b in enumerate(keep) if j != k), case.id
+        assert not ro.any(), "read-only out was written"
+
+
 def _out_layouts(shape: tuple[int, ...]) -> Iterator[tuple[str, np.ndarray, np.ndarray]]:
     """(label, out, owner): out is a view into owner; owner elsewhere is a sentinel."""
     big = np.full((2 * shape[0], *shape[1:]), 99.0)
@@ -96,16 +129,20 @@ def _out_layouts(shape: tuple[int, ...]) -> Iterator[tuple[str, np.ndarray, np.n
 @out_cases
 def test_out_with_unusual_layout_is_correct_or_an_error(case):
     x = case.inputs(rng_for("outlay", case.id), (4,))
-    ref = case(*x)[0]
-    for label, out, owner in _out_layouts(_out_shape(case, (4,))):
-        try:
-            res = case(*x, out=out)[0]
-        except (ValueError, TypeError):
-            continue
-        assert res is out, label
-        np.testing.assert_array_equal(out, ref, err_msg=f"{case.id} out {label}")
-        if label == "strided":
-            assert np.all(owner[1::2] == 99.0), "wrote outside the out view"
+    refs = case(*x)
+    good = _outs(case, (4,), np.empty)
+    good = good if isinstance(good, tuple) else (good,)
+    for k, (core, _) in enumerate(case.outs):  # each result in turn in the unusual layout
+        for label, out, owner in _out_layouts((4, *core)):
+            outs = (*good[:k], out, *good[k + 1 :])
+            try:
+                res = case(*x, out=outs if len(outs) > 1 else out)
+            except (ValueError, TypeError):
+                continue
+            assert res[k] is out, label
+            np.testing.assert_array_equal(out, refs[k], err_msg=f"{case.id} out {label}")
+            if label == "strided":
+                assert np.all(owner[1::2] == 99.0), "wrote outside the out view"
 
 
 def _exp_aliases(w: np.ndarray) -> Iterator[tuple[str, np.ndarray, np.ndarray]]:

@@ -529,7 +529,9 @@ def coupling(xi: npt.ArrayLike, out: _Floats | None = None) -> _Floats:
     True
     """
 
-def to_screw(xi: npt.ArrayLike) -> tuple[_Floats, _Floats, _Scalar, _Scalar]:
+def to_screw(
+    xi: npt.ArrayLike, out: tuple[_Floats, _Floats, _Floats, _Floats] | None = None
+) -> tuple[_Floats, _Floats, _Scalar, _Scalar]:
     """The screw of each twist (Chasles' theorem, MLS §2.3.2): axis point, direction, pitch, magnitude.
 
     For omega != 0: magnitude M = |omega|, direction u = omega/|omega|, pitch
@@ -542,6 +544,9 @@ def to_screw(xi: npt.ArrayLike) -> tuple[_Floats, _Floats, _Scalar, _Scalar]:
     ----------
     xi : array_like, shape (..., 6)
         Twists (v, omega).
+    out : tuple of ndarray, optional
+        Where to write the results, one array per result of its dtype and shape (as
+        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
 
     Returns
     -------
@@ -670,7 +675,9 @@ def from_rotation_translation(
            [0., 0., 0., 1.]])
     """
 
-def to_rotation_translation(g: npt.ArrayLike, check: _Check = "raise") -> tuple[_Floats, _Floats]:
+def to_rotation_translation(
+    g: npt.ArrayLike, check: _Check = "raise", out: tuple[_Floats, _Floats] | None = None
+) -> tuple[_Floats, _Floats]:
     """The rotation blocks and translations of rigid motions, exactly.
 
     scipy's ``RigidTransform.as_components``.
@@ -681,6 +688,9 @@ def to_rotation_translation(g: npt.ArrayLike, check: _Check = "raise") -> tuple[
     check : {"raise", "project", "none"}, default "raise"
         As for `log` (the rotation block and the bottom row under ``"raise"``); ``"project"``
         returns the nearest rotation of the block (scipy's ``from_matrix`` orthogonalises).
+    out : tuple of ndarray, optional
+        Where to write the results, one array per result of its dtype and shape (as
+        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
 
     Returns
     -------
@@ -910,7 +920,10 @@ def minus(
     """
 
 def distance(
-    g1: npt.ArrayLike, g2: npt.ArrayLike, check: _Check = "raise"
+    g1: npt.ArrayLike,
+    g2: npt.ArrayLike,
+    check: _Check = "raise",
+    out: tuple[_Floats, _Floats] | None = None,
 ) -> tuple[_Scalar, _Scalar]:
     """The rotation angle and the translation distance between rigid motions, broadcasting.
 
@@ -923,6 +936,9 @@ def distance(
     g1, g2 : array_like, shape (..., 4, 4)
     check : {"raise", "project", "none"}, default "raise"
         As for `minus`.
+    out : tuple of ndarray, optional
+        Where to write the results, one array per result of its dtype and shape (as
+        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
 
     Returns
     -------
@@ -943,6 +959,7 @@ def mean(
     weights: npt.ArrayLike | None = None,
     method: Literal["geodesic", "chordal"] = "geodesic",
     check: _Check = "raise",
+    out: _Floats | None = None,
 ) -> _Floats:
     """Mean rigid motion over the axis of length N of ``g`` with shape (..., N, 4, 4).
 
@@ -962,6 +979,8 @@ def mean(
     method : {"geodesic", "chordal"}, default "geodesic"
     check : {"raise", "project", "none"}, default "raise"
         Validation of every motion, as for `log`.
+    out : ndarray, shape (..., 4, 4), optional
+        Where to write the result (same dtype as the computation), as for `numpy.mean`.
 
     Returns
     -------
@@ -1010,12 +1029,17 @@ def is_transform(
     array([ True, False])
     """
 
-def diagnostics(g: npt.ArrayLike) -> tuple[_Scalar, _Scalar, _Scalar]:
+def diagnostics(
+    g: npt.ArrayLike, out: tuple[_Floats, _Floats, _Floats] | None = None
+) -> tuple[_Scalar, _Scalar, _Scalar]:
     """How far each 4x4 matrix is from SE(3): (bottom-row deviation, rotation-block defect, det).
 
     Parameters
     ----------
     g : array_like, shape (..., 4, 4)
+    out : tuple of ndarray, optional
+        Where to write the results, one array per result of its dtype and shape (as
+        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
 
     Returns
     -------

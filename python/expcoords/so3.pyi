@@ -210,7 +210,9 @@ def log(R: _F32, check: _Check = "raise", out: _F32 | None = None) -> _F32:
 
 @overload
 def log(R: npt.ArrayLike, check: _Check = "raise", out: _Floats | None = None) -> _Floats: ...
-def axis_angle(R: npt.ArrayLike, check: _Check = "raise") -> tuple[_Floats, _Scalar]:
+def axis_angle(
+    R: npt.ArrayLike, check: _Check = "raise", out: tuple[_Floats, _Floats] | None = None
+) -> tuple[_Floats, _Scalar]:
     """Euler's rotation theorem (MLS Thm. 2.6): the unit axis and the angle in [0, π] of each R.
 
     From Shepperd's quaternion (q_w, v): axis = v/|v|, angle = 2 atan2(|v|, q_w), so the axis
@@ -222,6 +224,9 @@ def axis_angle(R: npt.ArrayLike, check: _Check = "raise") -> tuple[_Floats, _Sca
     R : array_like, shape (..., 3, 3)
     check : {"raise", "project", "none"}, default "raise"
         As for `log`.
+    out : tuple of ndarray, optional
+        Where to write the results, one array per result of its dtype and shape (as
+        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
 
     Returns
     -------
@@ -235,6 +240,12 @@ def axis_angle(R: npt.ArrayLike, check: _Check = "raise") -> tuple[_Floats, _Sca
     >>> axis, angle = so3.axis_angle(so3.exp([0.0, 0.0, -0.5]))
     >>> axis, round(float(angle), 15)
     (array([ 0.,  0., -1.]), 0.5)
+    >>> import numpy as np
+    >>> axis, angle = np.empty((2, 3)), np.empty(2)
+    >>> R = so3.exp([[0.0, 0.0, 0.5], [0.25, 0.0, 0.0]])
+    >>> _ = so3.axis_angle(R, out=(axis, angle))
+    >>> angle
+    array([0.5 , 0.25])
     """
 
 def from_axis_angle(
@@ -301,12 +312,17 @@ def is_rotation(
     array([ True, False, False])
     """
 
-def diagnostics(R: npt.ArrayLike) -> tuple[_Scalar, _Scalar]:
+def diagnostics(
+    R: npt.ArrayLike, out: tuple[_Floats, _Floats] | None = None
+) -> tuple[_Scalar, _Scalar]:
     """How far each matrix is from SO(3): (max|R^T R - I|, det R).
 
     Parameters
     ----------
     R : array_like, shape (..., 3, 3)
+    out : tuple of ndarray, optional
+        Where to write the results, one array per result of its dtype and shape (as
+        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
 
     Returns
     -------
@@ -1279,6 +1295,7 @@ def mean(
     weights: npt.ArrayLike | None = None,
     method: Literal["geodesic", "chordal"] = "geodesic",
     check: _Check = "raise",
+    out: _Floats | None = None,
 ) -> _Floats:
     """Mean rotation over the axis of length N of ``R`` with shape (..., N, 3, 3).
 
@@ -1301,6 +1318,8 @@ def mean(
     method : {"geodesic", "chordal"}, default "geodesic"
     check : {"raise", "project", "none"}, default "raise"
         Validation of every rotation, as for `log`.
+    out : ndarray, shape (..., 3, 3), optional
+        Where to write the result (same dtype as the computation), as for `numpy.mean`.
 
     Returns
     -------

@@ -13,7 +13,7 @@ use core::fmt;
 use expcoords::{BatchError, Real, se3, so3};
 use numpy::ndarray::ArrayD;
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::PyTuple;
@@ -386,8 +386,41 @@ fn part<'py, T, E: Elem>(
     scalar_if_0d(a)
 }
 
+/// One component of tuple results written into `out` (an array of that component's dtype and
+/// shape, checked as for one result), which is returned.
+fn part_into<'py, T, E: Elem>(
+    py: Python<'py>,
+    batch: &[usize],
+    out: &Bound<'py, PyAny>,
+    values: &[T],
+    get: impl Fn(&T) -> E,
+) -> PyResult<Bound<'py, PyAny>> {
+    E::collect(py, batch, Some(out), |o| {
+        for (dst, v) in o.iter_mut().zip(values) {
+            *dst = get(v);
+        }
+        Ok(())
+    })
+}
+
+/// The `out=` of a function of `n` results: a tuple of `n` arrays, as numpy's ufuncs of
+/// several outputs take it (``np.divmod(a, b, out=(q, r))``).
+fn out_tuple<'py>(out: &Bound<'py, PyAny>, n: usize) -> PyResult<Bound<'py, PyTuple>> {
+    match out.cast::<PyTuple>() {
+        Ok(t) if t.len() == n => Ok(t.clone()),
+        Ok(t) => Err(PyValueError::new_err(format!(
+            "`out` must be a tuple of {n} arrays (one per result), got a tuple of {}",
+            t.len()
+        ))),
+        Err(_) => Err(PyTypeError::new_err(format!(
+            "`out` must be a tuple of {n} arrays (one per result), got {}",
+            out.get_type().name()?
+        ))),
+    }
+}
+
 macro_rules! tuple_results {
-    ($($e:ident . $i:tt),+) => {
+    ($n:literal: $($e:ident . $i:tt),+) => {
         impl<$($e: Elem),+> Results for ($($e,)+) {
             fn collect<'py>(
                 py: Python<'py>,
@@ -395,18 +428,25 @@ macro_rules! tuple_results {
                 out: Option<&Bound<'py, PyAny>>,
                 fill: impl FnOnce(&mut [Self]) -> PyResult<()>,
             ) -> PyResult<Bound<'py, PyAny>> {
-                debug_assert!(out.is_none(), "functions of several results take no out=");
+                // Every `out` array is checked before anything runs.
+                let outs = out.map(|o| out_tuple(o, $n)).transpose()?;
+                if let Some(t) = &outs {
+                    $(out_array::<$e::Scalar>(&t.get_item($i)?, &joined(batch, &$e::shape()))?;)+
+                }
                 let mut v = vec![Self::default(); batch.iter().product()];
                 fill(&mut v)?;
-                let parts = [$(part(py, batch, &v, |t| t.$i)?),+];
+                let parts = match outs {
+                    None => [$(part(py, batch, &v, |t| t.$i)?),+],
+                    Some(t) => [$(part_into(py, batch, &t.get_item($i)?, &v, |t| t.$i)?),+],
+                };
                 Ok(PyTuple::new(py, parts)?.into_any())
             }
         }
     };
 }
-tuple_results!(A.0, B.1);
-tuple_results!(A.0, B.1, C.2);
-tuple_results!(A.0, B.1, C.2, D.3);
+tuple_results!(2: A.0, B.1);
+tuple_results!(3: A.0, B.1, C.2);
+tuple_results!(4: A.0, B.1, C.2, D.3);
 
 /// What a binding's `kernel` returns (see `binding!`): the core's batch result, an error with
 /// its index in the chunk, or `None` when the kernel does not cover the call (an option such as

@@ -52,6 +52,9 @@ binding! {
     /// check : {"raise", "project", "none"}, default "raise"
     ///     As for `log` (the rotation block and the bottom row under ``"raise"``); ``"project"``
     ///     returns the nearest rotation of the block (scipy's ``from_matrix`` orthogonalises).
+    /// out : tuple of ndarray, optional
+    ///     Where to write the results, one array per result of its dtype and shape (as
+    ///     numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
     ///
     /// Returns
     /// -------
@@ -67,7 +70,7 @@ binding! {
     fn to_rotation_translation(
         g: Mat4<T>;
         check: &str = "raise" => Mode
-    ) -> Result<(Mat3<T>, Vec3<T>)> {
+    ) -> Result<(Mat3<T>, Vec3<T>)>, out {
         se3::to_rotation_translation(&se3::validated(g, check.get())?)
     }
 }

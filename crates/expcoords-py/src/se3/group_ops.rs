@@ -120,6 +120,9 @@ binding! {
     /// g1, g2 : array_like, shape (..., 4, 4)
     /// check : {"raise", "project", "none"}, default "raise"
     ///     As for `minus`.
+    /// out : tuple of ndarray, optional
+    ///     Where to write the results, one array per result of its dtype and shape (as
+    ///     numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
     ///
     /// Returns
     /// -------
@@ -133,7 +136,7 @@ binding! {
     /// >>> angle, dist = se3.distance(np.eye(4), se3.exp([3.0, 4.0, 0.0, 0.0, 0.0, 0.0]))
     /// >>> float(angle), float(dist)
     /// (0.0, 5.0)
-    fn distance(g1: Mat4<T>, g2: Mat4<T>; check: &str = "raise" => Mode) -> Result<(T, T)> {
+    fn distance(g1: Mat4<T>, g2: Mat4<T>; check: &str = "raise" => Mode) -> Result<(T, T)>, out {
         let a = se3::validated(g1, check.get())?;
         se3::distance(&a, &se3::validated(g2, check.get()).at("g2")?)
     }
@@ -157,6 +160,8 @@ binding! {
 /// method : {"geodesic", "chordal"}, default "geodesic"
 /// check : {"raise", "project", "none"}, default "raise"
 ///     Validation of every motion, as for `log`.
+/// out : ndarray, shape (..., 4, 4), optional
+///     Where to write the result (same dtype as the computation), as for `numpy.mean`.
 ///
 /// Returns
 /// -------
@@ -172,13 +177,14 @@ binding! {
 /// >>> bool(np.allclose(m, c, rtol=0, atol=1e-14))
 /// True
 #[pyfunction]
-#[pyo3(signature = (g, weights=None, method="geodesic", check="raise"))]
+#[pyo3(signature = (g, weights=None, method="geodesic", check="raise", out=None))]
 fn mean<'py>(
     py: Python<'py>,
     g: &Bound<'py, PyAny>,
     weights: Option<&Bound<'py, PyAny>>,
     method: &str,
     check: &str,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     fn go<'py, T: Float>(
         py: Python<'py>,
@@ -186,11 +192,13 @@ fn mean<'py>(
         w: Option<&Bound<'py, PyAny>>,
         method: MeanMethod,
         check: Mode,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         group_mean(
             py,
             a,
             w,
+            out,
             ("g", "motions"),
             |m: &Mat4<T>| se3::validated(m, check.get()),
             |mats, w| se3::mean(mats, w, method).0,
@@ -198,8 +206,8 @@ fn mean<'py>(
     }
     let (method, check) = (Method::parse(method)?, Mode::parse(check)?);
     match promote([(g, "g")])? {
-        Floats::F64([a]) => go(py, &a, weights, method, check),
-        Floats::F32([a]) => go(py, &a, weights, method, check),
+        Floats::F64([a]) => go(py, &a, weights, method, check, out),
+        Floats::F32([a]) => go(py, &a, weights, method, check, out),
     }
 }
 

@@ -21,6 +21,9 @@ binding! {
     /// ----------
     /// xi : array_like, shape (..., 6)
     ///     Twists (v, omega).
+    /// out : tuple of ndarray, optional
+    ///     Where to write the results, one array per result of its dtype and shape (as
+    ///     numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
     ///
     /// Returns
     /// -------
@@ -36,7 +39,7 @@ binding! {
     /// >>> q, u, h, M = se3.to_screw([0.0, -1.0, 0.0, 0.0, 0.0, 1.0])  # revolute about z through (1,0,0)
     /// >>> q + 0.0, u, float(h), float(M)
     /// (array([1., 0., 0.]), array([0., 0., 1.]), 0.0, 1.0)
-    fn to_screw(xi: Twist<T>) -> (Vec3<T>, Vec3<T>, T, T) {
+    fn to_screw(xi: Twist<T>) -> (Vec3<T>, Vec3<T>, T, T), out {
         let s = se3::to_screw(xi);
         (s.point, s.axis, s.pitch, s.magnitude)
     }

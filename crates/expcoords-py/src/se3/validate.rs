@@ -43,6 +43,9 @@ binding! {
     /// Parameters
     /// ----------
     /// g : array_like, shape (..., 4, 4)
+    /// out : tuple of ndarray, optional
+    ///     Where to write the results, one array per result of its dtype and shape (as
+    ///     numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
     ///
     /// Returns
     /// -------
@@ -61,7 +64,7 @@ binding! {
     /// >>> g[3, 3] = 2.0
     /// >>> [float(x) for x in se3.diagnostics(g)]
     /// [1.0, 0.0, 1.0]
-    fn diagnostics(g: Mat4<T>) -> (T, T, T) {
+    fn diagnostics(g: Mat4<T>) -> (T, T, T), out {
         let d = se3::diagnostics(g);
         (d.bottom, d.defect, d.det)
     }

@@ -17,6 +17,9 @@ binding! {
     /// R : array_like, shape (..., 3, 3)
     /// check : {"raise", "project", "none"}, default "raise"
     ///     As for `log`.
+    /// out : tuple of ndarray, optional
+    ///     Where to write the results, one array per result of its dtype and shape (as
+    ///     numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
     ///
     /// Returns
     /// -------
@@ -30,7 +33,13 @@ binding! {
     /// >>> axis, angle = so3.axis_angle(so3.exp([0.0, 0.0, -0.5]))
     /// >>> axis, round(float(angle), 15)
     /// (array([ 0.,  0., -1.]), 0.5)
-    fn axis_angle(R: Mat3<T>; check: &str = "raise" => Mode) -> Result<(Vec3<T>, T)> {
+    /// >>> import numpy as np
+    /// >>> axis, angle = np.empty((2, 3)), np.empty(2)
+    /// >>> R = so3.exp([[0.0, 0.0, 0.5], [0.25, 0.0, 0.0]])
+    /// >>> _ = so3.axis_angle(R, out=(axis, angle))
+    /// >>> angle
+    /// array([0.5 , 0.25])
+    fn axis_angle(R: Mat3<T>; check: &str = "raise" => Mode) -> Result<(Vec3<T>, T)>, out {
         so3::axis_angle(&so3::validated(R, check.get())?)
     }
 }

@@ -38,6 +38,9 @@ binding! {
     /// Parameters
     /// ----------
     /// R : array_like, shape (..., 3, 3)
+    /// out : tuple of ndarray, optional
+    ///     Where to write the results, one array per result of its dtype and shape (as
+    ///     numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
     ///
     /// Returns
     /// -------
@@ -53,7 +56,7 @@ binding! {
     /// >>> defect, det = so3.diagnostics(2 * np.eye(3))
     /// >>> float(defect), float(det)
     /// (3.0, 8.0)
-    fn diagnostics(R: Mat3<T>) -> (T, T) {
+    fn diagnostics(R: Mat3<T>) -> (T, T), out {
         let d = so3::diagnostics(R);
         (d.defect, d.det)
     }

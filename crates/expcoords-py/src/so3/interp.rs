@@ -114,6 +114,8 @@ pub(crate) fn checked_weights<T: Float>(
 /// method : {"geodesic", "chordal"}, default "geodesic"
 /// check : {"raise", "project", "none"}, default "raise"
 ///     Validation of every rotation, as for `log`.
+/// out : ndarray, shape (..., 3, 3), optional
+///     Where to write the result (same dtype as the computation), as for `numpy.mean`.
 ///
 /// Returns
 /// -------
@@ -131,7 +133,7 @@ pub(crate) fn checked_weights<T: Float>(
 /// >>> np.round(so3.log(so3.mean(R, method="chordal")), 14) + 0.0
 /// array([0. , 0. , 0.2])
 #[pyfunction]
-#[pyo3(signature = (R, weights=None, method="geodesic", check="raise"))]
+#[pyo3(signature = (R, weights=None, method="geodesic", check="raise", out=None))]
 #[allow(non_snake_case)]
 fn mean<'py>(
     py: Python<'py>,
@@ -139,6 +141,7 @@ fn mean<'py>(
     weights: Option<&Bound<'py, PyAny>>,
     method: &str,
     check: &str,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     fn go<'py, T: Float>(
         py: Python<'py>,
@@ -146,11 +149,13 @@ fn mean<'py>(
         w: Option<&Bound<'py, PyAny>>,
         method: MeanMethod,
         check: Mode,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         group_mean(
             py,
             a,
             w,
+            out,
             ("R", "rotations"),
             |m: &Mat3<T>| so3::validated(m, check.get()),
             |mats, w| so3::mean(mats, w, method).0,
@@ -158,8 +163,8 @@ fn mean<'py>(
     }
     let (method, check) = (Method::parse(method)?, Mode::parse(check)?);
     match promote([(R, "R")])? {
-        Floats::F64([a]) => go(py, &a, weights, method, check),
-        Floats::F32([a]) => go(py, &a, weights, method, check),
+        Floats::F64([a]) => go(py, &a, weights, method, check, out),
+        Floats::F32([a]) => go(py, &a, weights, method, check, out),
     }
 }
 
@@ -167,11 +172,13 @@ fn mean<'py>(
 /// `so3.mean` and `se3.mean`: a reduction over the group axis, not a broadcast. Each element
 /// is validated by `valid` (its error names the element's index in `name`), each group
 /// averaged by `mean` with its slice of the weights; groups run on the thread pool, the GIL
-/// released for large batches. `noun` names the elements in the error for an empty group.
+/// released for large batches. `noun` names the elements in the error for an empty group; the
+/// means go to new arrays or `out` (checked before anything runs).
 pub(crate) fn group_mean<'py, T, E, Err>(
     py: Python<'py>,
     a: &Bound<'py, PyArrayDyn<T>>,
     weights: Option<&Bound<'py, PyAny>>,
+    out: Option<&Bound<'py, PyAny>>,
     (name, noun): (&'static str, &str),
     valid: impl Fn(&E) -> Result<E, Err> + Sync,
     mean: impl Fn(&[E], Option<&[T]>) -> E + Sync,
@@ -206,7 +213,7 @@ where
         .map(|w| checked_weights::<T>(w, &nb, n))
         .transpose()?;
     let groups: Vec<usize> = (0..xs.len() / n).collect();
-    E::collect(py, batch, None, |out| {
+    E::collect(py, batch, out, |out| {
         let run = || {
             crate::parallel::map_elems(&groups, out, |&g| {
                 let mut elems = Vec::with_capacity(n);
