@@ -171,13 +171,13 @@ def batch_targets(t: Timer, n: int) -> list[Target]:
 # kernels' own documentation; every lane is bitwise the single-element function, whose
 # accuracy bound fixes the method).
 ARITHMETIC = {
-    "so3.slerp": "log of the relative product, then exp and a product (staged kernels)",
+    "so3.slerp": "staged kernels: log of the relative product, then exp and a product",
     "so3.minus": "the relative product, then log's kernel",
     "so3.to_euler": "Shepperd's quaternion and three atan2 of the finer reduction",
-    "so3.from_euler": "three compensated sin/cos pairs (the plain ones broke a 4-eps bound)",
+    "so3.from_euler": "three compensated sin/cos pairs: the plain ones broke a 4-eps bound",
     "so3.rotvec_from_quat": "float32 in float64 arithmetic for test_quat_scale's 2-eps bound",
-    "so2.log": "the atan2 in float64 for the 1-eps bound (float32 arithmetic: 1.06 eps)",
-    "se2.log": "SO(2)'s atan2 in float64 (1-eps bound), then sin/cos of θ/2",
+    "so2.log": "the atan2 in float64 for the 1-eps bound; float32 arithmetic reached 1.06 eps",
+    "se2.log": "SO(2)'s atan2 in float64 for the 1-eps bound, then sin/cos of θ/2",
     "se3.log": "SO(3)'s log, then J_l⁻¹·p",
 }
 
@@ -210,7 +210,7 @@ class Profile:
         floor = self.floor_out if self.out_ns is not None else self.floor_fresh
         why = ARITHMETIC.get(r.function)
         return f"arithmetic: {spent - floor:.1f} ns above the memory floor" + (
-            f" ({why})" if why else ""
+            f" — {why}" if why else ""
         )
 
 
