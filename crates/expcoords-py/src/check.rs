@@ -80,7 +80,8 @@ impl Mode {
 /// rotation test fused into its lanes: `minus`, `slerp`, `to_quat`, ...; see `binding!`):
 /// `None` for 'project' (the element function projects), else `kernel(check)`. Its first
 /// failure names the argument that fails there: the first of `args` whose test fails at that
-/// index, as the element function tests them (the first argument unnamed, as [`rotations`]).
+/// index, as the element function tests them (the first argument unnamed: the batch error
+/// names it by default).
 #[inline(always)]
 pub fn fused<T: Real, const N: usize>(
     mode: Mode,
