@@ -82,7 +82,7 @@ def test_out_wrong_shape_or_dtype_is_an_error(case):
     for dt in (np.float32, np.int64, np.complex128, np.float16, object):
         with pytest.raises((ValueError, TypeError)):
             case(*x, out=np.empty(shape, dtype=dt))
-    x32 = case.cast(x, np.float32)
+    x32 = case.inputs(rng_for("outbad", case.id), (4,), np.float32)
     with pytest.raises((ValueError, TypeError)):
         case(*x32, out=np.empty(shape, dtype=np.float64))
     ro = np.zeros(shape)
@@ -267,3 +267,57 @@ def test_davenport_take_out(dtype):
         so3.to_davenport(ref, axes, "intrinsic", out=np.empty((7, 4), dtype=dtype))
     with pytest.raises(TypeError):
         so3.from_davenport(axes, "intrinsic", angles, out=np.empty((7, 3, 3), dtype=np.int64))
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32], ids=["f64", "f32"])
+def test_reduce_align_vectors_and_unwrap_take_out(dtype):
+    # Not in the semantics table (group and vector-set arguments, optional extra results): out=
+    # filled, returned and checked here; None in a tuple is a new array, as for numpy's ufuncs.
+    rng = rng_for("outextra", dtype)
+    R = rotations(rng, (5,), dtype)
+    group = so3.create_group("O").astype(dtype)
+    red, li, ki = so3.reduce(R, group, return_indices=True)
+    assert ki is None
+    o = np.full((5, 3, 3), -7.0, dtype=dtype)
+    assert so3.reduce(R, group, out=o) is o
+    assert_same(o, red)
+    oi = np.full(5, -1, dtype=np.int64)
+    got = so3.reduce(R, group, return_indices=True, out=(None, oi, None))
+    assert got[1] is oi and got[2] is None
+    assert_same(got[0], red)
+    assert_same(oi, li)
+    with pytest.raises(ValueError, match="`right` group"):
+        so3.reduce(R, group, return_indices=True, out=(o, oi, np.empty(5, np.int64)))
+    with pytest.raises((ValueError, TypeError)):
+        so3.reduce(R, group, return_indices=True, out=o)
+    a, b = (rng.standard_normal((5, 4, 3)).astype(dtype) for _ in range(2))
+    R_ref, rssd_ref = so3.align_vectors(a, b)
+    oR, orssd = np.full((5, 3, 3), -7.0, dtype=dtype), np.full(5, -7.0, dtype=dtype)
+    got = so3.align_vectors(a, b, out=(oR, orssd))
+    assert got[0] is oR and got[1] is orssd
+    assert_same(oR, R_ref)
+    assert_same(orssd, rssd_ref)
+    sens = np.full((5, 3, 3), -7.0, dtype=dtype)
+    got = so3.align_vectors(a, b, return_sensitivity=True, out=(None, None, sens))
+    assert got[2] is sens
+    assert_same(sens, so3.align_vectors(a, b, return_sensitivity=True)[2])
+    for bad in (oR, (oR,), (oR, orssd, sens), (oR, np.empty(5, np.int64))):
+        with pytest.raises((ValueError, TypeError)):
+            so3.align_vectors(a, b, out=bad)
+    # unwrap in place, along the default and another sequence axis.
+    w = (3.0 * rng.standard_normal((3, 6, 3))).astype(dtype)
+    for axis in (-2, 0):
+        ref = so3.unwrap(w, axis=axis)
+        inplace = w.copy()
+        assert so3.unwrap(inplace, axis=axis, out=inplace) is inplace
+        assert_same(inplace, ref)
+
+
+def test_out_tuple_entry_none_is_a_new_array():
+    R = rotations(rng_for("outnone"), (4,))
+    axis, angle = so3.axis_angle(R)
+    theta = np.full(4, -7.0)
+    got = so3.axis_angle(R, out=(None, theta))
+    assert got[1] is theta
+    assert_same(got[0], axis)
+    assert_same(theta, angle)

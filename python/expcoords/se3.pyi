@@ -545,8 +545,8 @@ def to_screw(
     xi : array_like, shape (..., 6)
         Twists (v, omega).
     out : tuple of ndarray, optional
-        Where to write the results, one array per result of its dtype and shape (as
-        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
+        Where to write the results: one array of its dtype and shape, or None (a new
+        array), per result, as numpy's ufuncs take ``out=(a, b)``; the tuple is returned.
 
     Returns
     -------
@@ -689,8 +689,8 @@ def to_rotation_translation(
         As for `log` (the rotation block and the bottom row under ``"raise"``); ``"project"``
         returns the nearest rotation of the block (scipy's ``from_matrix`` orthogonalises).
     out : tuple of ndarray, optional
-        Where to write the results, one array per result of its dtype and shape (as
-        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
+        Where to write the results: one array of its dtype and shape, or None (a new
+        array), per result, as numpy's ufuncs take ``out=(a, b)``; the tuple is returned.
 
     Returns
     -------
@@ -937,8 +937,8 @@ def distance(
     check : {"raise", "project", "none"}, default "raise"
         As for `minus`.
     out : tuple of ndarray, optional
-        Where to write the results, one array per result of its dtype and shape (as
-        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
+        Where to write the results: one array of its dtype and shape, or None (a new
+        array), per result, as numpy's ufuncs take ``out=(a, b)``; the tuple is returned.
 
     Returns
     -------
@@ -1038,8 +1038,8 @@ def diagnostics(
     ----------
     g : array_like, shape (..., 4, 4)
     out : tuple of ndarray, optional
-        Where to write the results, one array per result of its dtype and shape (as
-        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
+        Where to write the results: one array of its dtype and shape, or None (a new
+        array), per result, as numpy's ufuncs take ``out=(a, b)``; the tuple is returned.
 
     Returns
     -------

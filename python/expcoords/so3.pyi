@@ -225,8 +225,8 @@ def axis_angle(
     check : {"raise", "project", "none"}, default "raise"
         As for `log`.
     out : tuple of ndarray, optional
-        Where to write the results, one array per result of its dtype and shape (as
-        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
+        Where to write the results: one array of its dtype and shape, or None (a new
+        array), per result, as numpy's ufuncs take ``out=(a, b)``; the tuple is returned.
 
     Returns
     -------
@@ -321,8 +321,8 @@ def diagnostics(
     ----------
     R : array_like, shape (..., 3, 3)
     out : tuple of ndarray, optional
-        Where to write the results, one array per result of its dtype and shape (as
-        numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
+        Where to write the results: one array of its dtype and shape, or None (a new
+        array), per result, as numpy's ufuncs take ``out=(a, b)``; the tuple is returned.
 
     Returns
     -------
@@ -476,7 +476,7 @@ def log_near(
     R: npt.ArrayLike, reference: npt.ArrayLike, check: _Check = "raise", out: _Floats | None = None
 ) -> _Floats: ...
 @overload
-def unwrap(w: _F32, axis: int = -2) -> _F32:
+def unwrap(w: _F32, axis: int = -2, out: _F32 | None = None) -> _F32:
     """Unwraps sequences of rotation vectors, like ``numpy.unwrap`` for angles.
 
     Each vector is replaced by its equivalent (the same rotation, ``(|w| + 2πk)·w/|w|``)
@@ -498,6 +498,8 @@ def unwrap(w: _F32, axis: int = -2) -> _F32:
         Rotation vectors; the last axis holds the components.
     axis : int, default -2
         The sequence axis, any axis of `w` but the last; the default suits (..., N, 3).
+    out : ndarray, same shape as `w`, optional
+        Where to write the result (same dtype as the computation); may be `w` itself.
 
     Returns
     -------
@@ -527,7 +529,7 @@ def unwrap(w: _F32, axis: int = -2) -> _F32:
     """
 
 @overload
-def unwrap(w: npt.ArrayLike, axis: int = -2) -> _Floats: ...
+def unwrap(w: npt.ArrayLike, axis: int = -2, out: _Floats | None = None) -> _Floats: ...
 def equivalent(
     w1: npt.ArrayLike,
     w2: npt.ArrayLike,
@@ -1688,6 +1690,7 @@ def align_vectors(
     b: npt.ArrayLike,
     weights: npt.ArrayLike | None = None,
     return_sensitivity: Literal[False] = False,
+    out: tuple[_Floats | None, _Floats | None] | None = None,
 ) -> tuple[_Floats, _Scalar]:
     """The rotations that best align vector sets, Wahba's problem (scipy's ``Rotation.align_vectors``).
 
@@ -1718,6 +1721,10 @@ def align_vectors(
         Also return Markley's sensitivity matrix ``mean(w)/zeta (kappa I + B B^T)`` (scipy's
         definition; all +inf when the rotation is unconstrained about an axis); not defined
         for a single pair or an infinite weight (``ValueError``).
+    out : tuple of ndarray, optional
+        Where to write ``(R, rssd)`` (``(R, rssd, sensitivity)`` with `return_sensitivity`):
+        an array of the result's dtype and shape or None (a new array) each, as numpy's ufuncs
+        take ``out=``.
 
     Returns
     -------
@@ -1754,6 +1761,7 @@ def align_vectors(
     b: npt.ArrayLike,
     weights: npt.ArrayLike | None,
     return_sensitivity: Literal[True],
+    out: tuple[_Floats | None, _Floats | None, _Floats | None] | None = None,
 ) -> tuple[_Floats, _Scalar, _Floats]: ...
 @overload
 def align_vectors(
@@ -1762,6 +1770,7 @@ def align_vectors(
     weights: npt.ArrayLike | None = None,
     *,
     return_sensitivity: Literal[True],
+    out: tuple[_Floats | None, _Floats | None, _Floats | None] | None = None,
 ) -> tuple[_Floats, _Scalar, _Floats]: ...
 def from_davenport(
     axes: npt.ArrayLike,
@@ -1903,6 +1912,7 @@ def reduce(
     right: npt.ArrayLike | None = None,
     return_indices: Literal[False] = False,
     check: _Check = "raise",
+    out: _Floats | None = None,
 ) -> _Floats:
     """Reduction of rotations by symmetry groups (scipy's ``Rotation.reduce``).
 
@@ -1921,6 +1931,10 @@ def reduce(
         Also return the indices of the chosen left and right elements.
     check : {"raise", "project", "none"}, default "raise"
         Validation of `R` and of the group elements, as for `log`.
+    out : ndarray, or tuple of ndarray and None, optional
+        Where to write the result (same dtype as the computation); with
+        ``return_indices=True`` a tuple of three (an array or None each, as numpy's ufuncs take
+        ``out=``), None for a group that is not given.
 
     Returns
     -------
@@ -1946,6 +1960,7 @@ def reduce(
     right: npt.ArrayLike | None,
     return_indices: Literal[True],
     check: _Check = "raise",
+    out: tuple[_Floats | None, npt.NDArray[np.int64] | None, npt.NDArray[np.int64] | None] | None = None,
 ) -> tuple[_Floats, npt.NDArray[np.int64] | None, npt.NDArray[np.int64] | None]: ...
 @overload
 def reduce(
@@ -1955,4 +1970,5 @@ def reduce(
     *,
     return_indices: Literal[True],
     check: _Check = "raise",
+    out: tuple[_Floats | None, npt.NDArray[np.int64] | None, npt.NDArray[np.int64] | None] | None = None,
 ) -> tuple[_Floats, npt.NDArray[np.int64] | None, npt.NDArray[np.int64] | None]: ...

@@ -404,7 +404,7 @@ fn part_into<'py, T, E: Elem>(
 }
 
 /// The `out=` of a function of `n` results: a tuple of `n` arrays, as numpy's ufuncs of
-/// several outputs take it (``np.divmod(a, b, out=(q, r))``).
+/// several outputs take it (``np.divmod(a, b, out=(q, r))``); a `None` entry is a new array.
 fn out_tuple<'py>(out: &Bound<'py, PyAny>, n: usize) -> PyResult<Bound<'py, PyTuple>> {
     match out.cast::<PyTuple>() {
         Ok(t) if t.len() == n => Ok(t.clone()),
@@ -419,6 +419,30 @@ fn out_tuple<'py>(out: &Bound<'py, PyAny>, n: usize) -> PyResult<Bound<'py, PyTu
     }
 }
 
+/// The `out=` of a written-out function that computes `n` results and returns those at
+/// `shown` (in that order): one array when it returns one result, else a tuple of one array
+/// (or None: a new array) per returned result; as the `out` of all `n` (None for the others).
+pub fn shown_outs<'py>(
+    py: Python<'py>,
+    out: Option<&Bound<'py, PyAny>>,
+    shown: &[usize],
+    n: usize,
+) -> PyResult<Option<Bound<'py, PyTuple>>> {
+    let Some(out) = out else {
+        return Ok(None);
+    };
+    let mut all = vec![py.None().into_bound(py); n];
+    if let [k] = shown {
+        all[*k] = out.clone();
+    } else {
+        let t = out_tuple(out, shown.len())?;
+        for (j, &k) in shown.iter().enumerate() {
+            all[k] = t.get_item(j)?;
+        }
+    }
+    Ok(Some(PyTuple::new(py, all)?))
+}
+
 macro_rules! tuple_results {
     ($n:literal: $($e:ident . $i:tt),+) => {
         impl<$($e: Elem),+> Results for ($($e,)+) {
@@ -430,15 +454,22 @@ macro_rules! tuple_results {
             ) -> PyResult<Bound<'py, PyAny>> {
                 // Every `out` array is checked before anything runs.
                 let outs = out.map(|o| out_tuple(o, $n)).transpose()?;
-                if let Some(t) = &outs {
-                    $(out_array::<$e::Scalar>(&t.get_item($i)?, &joined(batch, &$e::shape()))?;)+
-                }
+                let given = |i: usize| -> PyResult<Option<Bound<'py, PyAny>>> {
+                    let o = match &outs {
+                        Some(t) => t.get_item(i)?,
+                        None => return Ok(None),
+                    };
+                    Ok((!o.is_none()).then_some(o))
+                };
+                $(if let Some(o) = given($i)? {
+                    out_array::<$e::Scalar>(&o, &joined(batch, &$e::shape()))?;
+                })+
                 let mut v = vec![Self::default(); batch.iter().product()];
                 fill(&mut v)?;
-                let parts = match outs {
-                    None => [$(part(py, batch, &v, |t| t.$i)?),+],
-                    Some(t) => [$(part_into(py, batch, &t.get_item($i)?, &v, |t| t.$i)?),+],
-                };
+                let parts = [$(match given($i)? {
+                    None => part(py, batch, &v, |t| t.$i)?,
+                    Some(o) => part_into(py, batch, &o, &v, |t| t.$i)?,
+                }),+];
                 Ok(PyTuple::new(py, parts)?.into_any())
             }
         }

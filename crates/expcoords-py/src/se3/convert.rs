@@ -53,8 +53,8 @@ binding! {
     ///     As for `log` (the rotation block and the bottom row under ``"raise"``); ``"project"``
     ///     returns the nearest rotation of the block (scipy's ``from_matrix`` orthogonalises).
     /// out : tuple of ndarray, optional
-    ///     Where to write the results, one array per result of its dtype and shape (as
-    ///     numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
+    ///     Where to write the results: one array of its dtype and shape, or None (a new
+    ///     array), per result, as numpy's ufuncs take ``out=(a, b)``; the tuple is returned.
     ///
     /// Returns
     /// -------

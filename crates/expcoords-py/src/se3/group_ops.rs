@@ -121,8 +121,8 @@ binding! {
     /// check : {"raise", "project", "none"}, default "raise"
     ///     As for `minus`.
     /// out : tuple of ndarray, optional
-    ///     Where to write the results, one array per result of its dtype and shape (as
-    ///     numpy's ufuncs take ``out=(a, b)``); the tuple of them is returned.
+    ///     Where to write the results: one array of its dtype and shape, or None (a new
+    ///     array), per result, as numpy's ufuncs take ``out=(a, b)``; the tuple is returned.
     ///
     /// Returns
     /// -------

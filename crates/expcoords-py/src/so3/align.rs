@@ -11,7 +11,7 @@ use pyo3::types::PyTuple;
 
 use crate::arrays::{batch_shape, broadcast_shapes, fresh_slice, new_array, shape_str};
 use crate::dtype::{Float, Floats, promote};
-use crate::map::{Arg, Batch, Failed};
+use crate::map::{Arg, Batch, Failed, shown_outs};
 
 /// Why one problem of the batch failed.
 #[derive(Clone, Copy)]
@@ -81,6 +81,10 @@ fn vectors(shape: &[usize], name: &str) -> PyResult<Vec<usize>> {
 ///     Also return Markley's sensitivity matrix ``mean(w)/zeta (kappa I + B B^T)`` (scipy's
 ///     definition; all +inf when the rotation is unconstrained about an axis); not defined
 ///     for a single pair or an infinite weight (``ValueError``).
+/// out : tuple of ndarray, optional
+///     Where to write ``(R, rssd)`` (``(R, rssd, sensitivity)`` with `return_sensitivity`):
+///     an array of the result's dtype and shape or None (a new array) each, as numpy's ufuncs
+///     take ``out=``.
 ///
 /// Returns
 /// -------
@@ -110,13 +114,14 @@ fn vectors(shape: &[usize], name: &str) -> PyResult<Vec<usize>> {
 ///        [ 1.,  0.,  0.],
 ///        [ 0.,  0.,  1.]])
 #[pyfunction]
-#[pyo3(signature = (a, b, weights=None, return_sensitivity=false))]
+#[pyo3(signature = (a, b, weights=None, return_sensitivity=false, out=None))]
 fn align_vectors<'py>(
     py: Python<'py>,
     a: &Bound<'py, PyAny>,
     b: &Bound<'py, PyAny>,
     weights: Option<&Bound<'py, PyAny>>,
     return_sensitivity: bool,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     fn go<'py, T: Float>(
         py: Python<'py>,
@@ -124,6 +129,7 @@ fn align_vectors<'py>(
         b: &Bound<'py, PyArrayDyn<T>>,
         w: Option<&Bound<'py, PyArrayDyn<T>>>,
         return_sensitivity: bool,
+        out: Option<&Bound<'py, PyTuple>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let (a, b) = (Arg::new(a, "a"), Arg::new(b, "b"));
         let (sa, sb) = (vectors(a.shape(), "a")?, vectors(b.shape(), "b")?);
@@ -164,7 +170,7 @@ fn align_vectors<'py>(
         let (av, bv, wv) = (a.elems::<Vec3<T>>(), b.elems::<Vec3<T>>(), w.flat());
         let degenerate = AtomicBool::new(false);
         let nan = [[T::NAN; 3]; 3];
-        let res = batch.map(py, None, |[i, j, k]| {
+        let res = batch.map(py, out.map(|t| t.as_any()), |[i, j, k]| {
             let s = so3::align_vectors(
                 &av[i * n..(i + 1) * n],
                 &bv[j * n..(j + 1) * n],
@@ -196,14 +202,21 @@ fn align_vectors<'py>(
         let parts = res.cast_into::<PyTuple>()?;
         Ok(PyTuple::new(py, [parts.get_item(0)?, parts.get_item(1)?])?.into_any())
     }
+    let shown: &[usize] = if return_sensitivity {
+        &[0, 1, 2]
+    } else {
+        &[0, 1]
+    };
+    let out = shown_outs(py, out, shown, 3)?;
+    let out = out.as_ref();
     match weights {
         Some(w) => match promote([(a, "a"), (b, "b"), (w, "weights")])? {
-            Floats::F64([a, b, w]) => go(py, &a, &b, Some(&w), return_sensitivity),
-            Floats::F32([a, b, w]) => go(py, &a, &b, Some(&w), return_sensitivity),
+            Floats::F64([a, b, w]) => go(py, &a, &b, Some(&w), return_sensitivity, out),
+            Floats::F32([a, b, w]) => go(py, &a, &b, Some(&w), return_sensitivity, out),
         },
         None => match promote([(a, "a"), (b, "b")])? {
-            Floats::F64([a, b]) => go(py, &a, &b, None, return_sensitivity),
-            Floats::F32([a, b]) => go(py, &a, &b, None, return_sensitivity),
+            Floats::F64([a, b]) => go(py, &a, &b, None, return_sensitivity, out),
+            Floats::F32([a, b]) => go(py, &a, &b, None, return_sensitivity, out),
         },
     }
 }

@@ -8,11 +8,11 @@ use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-use crate::arrays::{batch_shape, detached, fresh_slice, new_array, shape_str};
+use crate::arrays::{batch_shape, detached, shape_str};
 use crate::check::Mode;
 use crate::dtype::{Float, Floats, ints, promote};
 use crate::elem::Elem;
-use crate::map::{Arg, Batch};
+use crate::map::{Arg, Batch, Results};
 
 /// The k-th exponential coordinates of rotation matrices, ``(θ + 2πk)·u``.
 ///
@@ -191,6 +191,8 @@ fn unwrap_lanes<T: Float>(py: Python<'_>, v: &mut [Vec3<T>], n: usize) {
 ///     Rotation vectors; the last axis holds the components.
 /// axis : int, default -2
 ///     The sequence axis, any axis of `w` but the last; the default suits (..., N, 3).
+/// out : ndarray, same shape as `w`, optional
+///     Where to write the result (same dtype as the computation); may be `w` itself.
 ///
 /// Returns
 /// -------
@@ -218,13 +220,19 @@ fn unwrap_lanes<T: Float>(py: Python<'_>, v: &mut [Vec3<T>], n: usize) {
 /// >>> (so3.unwrap(raw)[:, 2] / np.pi).round(6) + 0.0
 /// array([0. , 0.5, 1. , 1.5, 2. , 2.5, 3. , 3.5, 4. , 4.5, 5. , 5.5, 6. ])
 #[pyfunction]
-#[pyo3(signature = (w, axis=-2))]
-fn unwrap<'py>(py: Python<'py>, w: &Bound<'py, PyAny>, axis: isize) -> PyResult<Bound<'py, PyAny>> {
+#[pyo3(signature = (w, axis=-2, out=None))]
+fn unwrap<'py>(
+    py: Python<'py>,
+    w: &Bound<'py, PyAny>,
+    axis: isize,
+    out: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
     // A sequence axis, not a broadcast: written out.
     fn go<'py, T: Float>(
         py: Python<'py>,
         a: &Bound<'py, PyArrayDyn<T>>,
         axis: isize,
+        out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let shape = a.shape().to_vec();
         batch_shape(&shape, &[3], "w")?;
@@ -242,38 +250,41 @@ fn unwrap<'py>(py: Python<'py>, w: &Bound<'py, PyAny>, axis: isize) -> PyResult<
             )));
         }
         let n = shape[ax];
-        let res = new_array::<T>(py, &shape);
-        if ax == ndim - 2 {
-            let dst = fresh_slice(&res);
-            dst.copy_from_slice(Arg::new(a, "w").flat());
-            unwrap_lanes(py, Vec3::<T>::cast_mut(dst), n);
-            return Ok(res.into_any());
-        }
-        // Move the sequence axis next to the components, unwrap, move it back.
-        let mut order: Vec<usize> = (0..ndim - 1).filter(|&d| d != ax).collect();
-        order.push(ax);
-        order.push(ndim - 1);
-        let ro = a.readonly();
-        let perm = ro.as_array().permuted_axes(IxDyn(&order));
-        let pshape = perm.shape().to_vec();
-        let mut buf: Vec<T> = perm.as_standard_layout().iter().copied().collect();
-        drop(ro);
-        unwrap_lanes(py, Vec3::<T>::cast_mut(&mut buf), n);
-        let mut inverse = vec![0usize; ndim];
-        for (i, &d) in order.iter().enumerate() {
-            inverse[d] = i;
-        }
-        let back = ArrayViewD::from_shape(IxDyn(&pshape), &buf)
-            .map_err(|e| PyValueError::new_err(e.to_string()))?
-            .permuted_axes(IxDyn(&inverse));
-        for (d, s) in fresh_slice(&res).iter_mut().zip(back.iter()) {
-            *d = *s;
-        }
-        Ok(res.into_any())
+        // `w` stays borrowed while the result is written: an `out` overlapping it goes through
+        // a temporary (`Results::collect`), so in place is exact.
+        let arg = Arg::new(a, "w");
+        Vec3::<T>::collect(py, &shape[..ndim - 1], out, |dst| {
+            if ax == ndim - 2 {
+                dst.copy_from_slice(arg.elems::<Vec3<T>>());
+                unwrap_lanes(py, dst, n);
+                return Ok(());
+            }
+            // Move the sequence axis next to the components, unwrap, move it back.
+            let mut order: Vec<usize> = (0..ndim - 1).filter(|&d| d != ax).collect();
+            order.push(ax);
+            order.push(ndim - 1);
+            let ro = a.readonly();
+            let perm = ro.as_array().permuted_axes(IxDyn(&order));
+            let pshape = perm.shape().to_vec();
+            let mut buf: Vec<T> = perm.as_standard_layout().iter().copied().collect();
+            drop(ro);
+            unwrap_lanes(py, Vec3::<T>::cast_mut(&mut buf), n);
+            let mut inverse = vec![0usize; ndim];
+            for (i, &d) in order.iter().enumerate() {
+                inverse[d] = i;
+            }
+            let back = ArrayViewD::from_shape(IxDyn(&pshape), &buf)
+                .map_err(|e| PyValueError::new_err(e.to_string()))?
+                .permuted_axes(IxDyn(&inverse));
+            for (d, s) in dst.as_flattened_mut().iter_mut().zip(back.iter()) {
+                *d = *s;
+            }
+            Ok(())
+        })
     }
     match promote([(w, "w")])? {
-        Floats::F64([a]) => go(py, &a, axis),
-        Floats::F32([a]) => go(py, &a, axis),
+        Floats::F64([a]) => go(py, &a, axis, out),
+        Floats::F32([a]) => go(py, &a, axis, out),
     }
 }
 

@@ -12,7 +12,7 @@ use crate::arrays::{batch_shape, fresh_slice, new_array};
 use crate::check::Mode;
 use crate::dtype::{Float, Floats, promote};
 use crate::elem::Elem;
-use crate::map::{Arg, Bad, Batch};
+use crate::map::{Arg, Bad, Batch, shown_outs};
 use crate::options::MainAxis;
 
 /// The elements of a rotation point group in scipy's order (``Rotation.create_group``).
@@ -117,6 +117,10 @@ fn group<T: Float>(
 ///     Also return the indices of the chosen left and right elements.
 /// check : {"raise", "project", "none"}, default "raise"
 ///     Validation of `R` and of the group elements, as for `log`.
+/// out : ndarray, or tuple of ndarray and None, optional
+///     Where to write the result (same dtype as the computation); with
+///     ``return_indices=True`` a tuple of three (an array or None each, as numpy's ufuncs take
+///     ``out=``), None for a group that is not given.
 ///
 /// Returns
 /// -------
@@ -134,7 +138,7 @@ fn group<T: Float>(
 /// >>> round(float(so3.magnitude(reduced)), 12), int(i), k
 /// (0.070796326795, 15, None)
 #[pyfunction]
-#[pyo3(signature = (R, left=None, right=None, return_indices=false, check="raise"))]
+#[pyo3(signature = (R, left=None, right=None, return_indices=false, check="raise", out=None))]
 #[allow(non_snake_case)]
 fn reduce<'py>(
     py: Python<'py>,
@@ -143,7 +147,9 @@ fn reduce<'py>(
     right: Option<&Bound<'py, PyAny>>,
     return_indices: bool,
     check: &str,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
+    #[allow(clippy::too_many_arguments)]
     fn go<'py, T: Float>(
         py: Python<'py>,
         r: &Bound<'py, PyArrayDyn<T>>,
@@ -151,13 +157,14 @@ fn reduce<'py>(
         right: Option<&Bound<'py, PyArrayDyn<T>>>,
         return_indices: bool,
         check: Mode,
+        out: Option<&Bound<'py, PyTuple>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let (lm, lq) = group(left, "left", check)?;
         let (rm, rq) = group(right, "right", check)?;
         let r = Arg::new(r, "R");
         let batch = Batch::of([(r.shape(), "R", &[3, 3])])?;
         let rs = r.elems::<Mat3<T>>();
-        let res = batch.map(py, None, |[i]| {
+        let res = batch.map(py, out.map(|t| t.as_any()), |[i]| {
             let m = so3::validated(&rs[i], check.get())?;
             let (li, ki) = so3::reduce_indices(&m, &lq, &rq);
             let mut out = m;
@@ -191,25 +198,40 @@ fn reduce<'py>(
         .into_any())
     }
     let check = Mode::parse(check)?;
+    let shown: &[usize] = if return_indices { &[0, 1, 2] } else { &[0] };
+    let out = shown_outs(py, out, shown, 3)?;
+    if let Some(t) = &out {
+        for (k, (given, name)) in [(left.is_some(), "left"), (right.is_some(), "right")]
+            .into_iter()
+            .enumerate()
+        {
+            if !given && !t.get_item(k + 1)?.is_none() {
+                return Err(PyValueError::new_err(format!(
+                    "`out` for the `{name}` indices must be None: no `{name}` group is given"
+                )));
+            }
+        }
+    }
+    let out = out.as_ref();
     let none = py.None().into_bound(py);
     let (l, rt) = (left.unwrap_or(&none), right.unwrap_or(&none));
     // The groups take part in the dtype rule only when given.
     match (left.is_some(), right.is_some()) {
         (true, true) => match promote([(R, "R"), (l, "left"), (rt, "right")])? {
-            Floats::F64([a, b, c]) => go(py, &a, Some(&b), Some(&c), return_indices, check),
-            Floats::F32([a, b, c]) => go(py, &a, Some(&b), Some(&c), return_indices, check),
+            Floats::F64([a, b, c]) => go(py, &a, Some(&b), Some(&c), return_indices, check, out),
+            Floats::F32([a, b, c]) => go(py, &a, Some(&b), Some(&c), return_indices, check, out),
         },
         (true, false) => match promote([(R, "R"), (l, "left")])? {
-            Floats::F64([a, b]) => go(py, &a, Some(&b), None, return_indices, check),
-            Floats::F32([a, b]) => go(py, &a, Some(&b), None, return_indices, check),
+            Floats::F64([a, b]) => go(py, &a, Some(&b), None, return_indices, check, out),
+            Floats::F32([a, b]) => go(py, &a, Some(&b), None, return_indices, check, out),
         },
         (false, true) => match promote([(R, "R"), (rt, "right")])? {
-            Floats::F64([a, c]) => go(py, &a, None, Some(&c), return_indices, check),
-            Floats::F32([a, c]) => go(py, &a, None, Some(&c), return_indices, check),
+            Floats::F64([a, c]) => go(py, &a, None, Some(&c), return_indices, check, out),
+            Floats::F32([a, c]) => go(py, &a, None, Some(&c), return_indices, check, out),
         },
         (false, false) => match promote([(R, "R")])? {
-            Floats::F64([a]) => go(py, &a, None, None, return_indices, check),
-            Floats::F32([a]) => go(py, &a, None, None, return_indices, check),
+            Floats::F64([a]) => go(py, &a, None, None, return_indices, check, out),
+            Floats::F32([a]) => go(py, &a, None, None, return_indices, check, out),
         },
     }
 }
