@@ -12,6 +12,10 @@ from expcoords._trajectory_so3 import _So3Slerp as Slerp
 _F32: TypeAlias = npt.NDArray[np.float32]
 _Floats: TypeAlias = npt.NDArray[np.floating]
 _Scalar: TypeAlias = np.floating | npt.NDArray[np.floating]
+# `reduce(..., return_indices=True, out=...)`: the reduced rotations and the two index arrays.
+_ReduceOut: TypeAlias = tuple[
+    _Floats | None, npt.NDArray[np.int64] | None, npt.NDArray[np.int64] | None
+]
 _Check: TypeAlias = Literal["raise", "project", "none"]
 
 __all__ = [
@@ -1960,7 +1964,7 @@ def reduce(
     right: npt.ArrayLike | None,
     return_indices: Literal[True],
     check: _Check = "raise",
-    out: tuple[_Floats | None, npt.NDArray[np.int64] | None, npt.NDArray[np.int64] | None] | None = None,
+    out: _ReduceOut | None = None,
 ) -> tuple[_Floats, npt.NDArray[np.int64] | None, npt.NDArray[np.int64] | None]: ...
 @overload
 def reduce(
@@ -1970,5 +1974,5 @@ def reduce(
     *,
     return_indices: Literal[True],
     check: _Check = "raise",
-    out: tuple[_Floats | None, npt.NDArray[np.int64] | None, npt.NDArray[np.int64] | None] | None = None,
+    out: _ReduceOut | None = None,
 ) -> tuple[_Floats, npt.NDArray[np.int64] | None, npt.NDArray[np.int64] | None]: ...
