@@ -14,9 +14,9 @@ use core::convert::Infallible;
 use super::{Invalid, Mat4, Mat6, Twist};
 use crate::Real;
 use crate::linalg::matmul;
-use crate::simd::{Flat, Lane, all_finite, blocks, blocks1, blocks2, kernel, none};
-use crate::so3::check::defect_det;
+use crate::simd::{Flat, Lane, all_finite, blocks, blocks1, blocks2, kernel, m9, none};
 use crate::so3::jacobian::{Which, apply_fast, inv_apply_below_pi};
+use crate::so3::kernels_check::passes;
 use crate::so3::{Mat3, Vec3, exp as so3_exp, log as so3_log};
 
 /// The rotation block, translation and bottom row of a flat 4×4 matrix.
@@ -84,13 +84,12 @@ impl<T: Real> Lane<T, 16, 0, 0, 6> for Log<T> {
         };
         // `super::check` on finite input (the fast range): the rotation test, then the bottom row.
         let (r, _, b) = split16(g);
-        let (defect, det) = defect_det(&r);
         let bottom = b[0]
             .abs()
             .max(b[1].abs())
             .max(b[2].abs())
             .max((b[3] - T::ONE).abs());
-        !(det <= T::ZERO || defect > tol) & (bottom <= tol)
+        passes(&m9(&r), tol) & (bottom <= tol)
     }
     fn slow(&self, g: &[T; 16], _: &[T; 0], _: &[T; 0]) -> Result<[T; 6], Invalid<T>> {
         let m = mat4(g);

@@ -23,12 +23,10 @@
 
 use core::convert::Infallible;
 
-use super::{Check, Invalid, Mat3, Vec3, check, exp, log};
+use super::kernels_check::{CheckResult, checked1};
+use super::{Check, Mat3, Vec3, exp, log};
 use crate::Real;
-use crate::simd::{Flat, Lane, blocks, blocks1, kernel, m9, mat3, none};
-
-/// A log kernel's outcome: the first invalid element's index and why.
-type LogResult<T> = Result<(), (usize, Invalid<T>)>;
+use crate::simd::{Flat, Lane, blocks1, kernel, m9, mat3};
 
 /// [`super::exp`].
 struct Exp;
@@ -49,34 +47,14 @@ impl<T: Real> Lane<T, 3, 0, 0, 9> for Exp {
 struct Log;
 
 impl<T: Real> Lane<T, 9, 0, 0, 3> for Log {
-    type Error = Invalid<T>;
+    type Error = Infallible;
     #[inline(always)]
     fn fast(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> ([T; 3], bool) {
         let (w, qw, size) = log::fast(&mat3(m));
         (w, log::in_fast_range(qw, size))
     }
-    fn slow(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> Result<[T; 3], Invalid<T>> {
+    fn slow(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> Result<[T; 3], Infallible> {
         Ok(log::slow(&mat3(m)))
-    }
-}
-
-/// [`super::log_checked`] with this tolerance.
-struct LogChecked<T>(T);
-
-impl<T: Real> Lane<T, 9, 0, 0, 3> for LogChecked<T> {
-    type Error = Invalid<T>;
-    #[inline(always)]
-    fn fast(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> ([T; 3], bool) {
-        Log.fast(m, &[], &[])
-    }
-    #[inline(always)]
-    fn accept(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> bool {
-        let (defect, det) = check::defect_det(&mat3(m));
-        // In the fast range every entry is finite: this is `log_checked`'s test.
-        !(det <= T::ZERO || defect > self.0)
-    }
-    fn slow(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> Result<[T; 3], Invalid<T>> {
-        super::log_checked(&mat3(m), self.0)
     }
 }
 
@@ -85,17 +63,15 @@ fn exp_blocks<T: Real, const L: usize>(w: &[Vec3<T>], out: &mut [Mat3<T>]) {
     blocks1::<T, _, L, 3, 9>(&Exp, w, out.flat_mut())
 }
 
+/// The log kernel; with a tolerance, [`super::log_checked`]'s test fused in
+/// (`kernels_check::checked1`).
 #[inline(always)]
 pub(super) fn log_blocks<T: Real, const L: usize>(
     r: &[Mat3<T>],
     out: &mut [Vec3<T>],
     tol: Option<T>,
-) -> LogResult<T> {
-    let n = r.len();
-    match tol {
-        Some(t) => blocks::<T, _, L, 9, 0, 0, 3>(&LogChecked(t), r.flat(), none(n), none(n), out),
-        None => blocks::<T, _, L, 9, 0, 0, 3>(&Log, r.flat(), none(n), none(n), out),
-    }
+) -> CheckResult<T> {
+    checked1::<T, _, L, 3>(&Log, r.flat(), out, tol)
 }
 
 kernel! {
@@ -108,7 +84,7 @@ kernel! {
 kernel! {
     /// `out[i] = log(r[i])` (checked with `tol` when given; unchecked otherwise); the first
     /// invalid element stops the loop.
-    pub(crate) fn log_slice<T>(r: &[Mat3<T>], out: &mut [Vec3<T>], tol: Option<T>) -> LogResult<T>
+    pub(crate) fn log_slice<T>(r: &[Mat3<T>], out: &mut [Vec3<T>], tol: Option<T>) -> CheckResult<T>
         = log_blocks in log_builds,
         lanes f32/f64: baseline 16/8, avx2 16/8, avx512 32/16,
 }
@@ -118,7 +94,7 @@ pub(crate) fn log_checked_slice<T: Real>(
     r: &[Mat3<T>],
     out: &mut [Vec3<T>],
     check: Check<T>,
-) -> LogResult<T> {
+) -> CheckResult<T> {
     match check {
         Check::Raise { tol } => log_slice(r, out, Some(tol)),
         Check::Unchecked => log_slice(r, out, None),

@@ -20,13 +20,24 @@ use super::{Invalid, Mat3};
 use crate::Real;
 use crate::simd::{Flat, Lane, all_finite, blocks, blocks1, kernel, mat3, none};
 
-/// Whether `m` passes [`rotation_test`] at `tol` on the fast path: finite, det > 0 and
-/// max|RᵀR − I| ≤ `tol`, branch-free. A matrix that is not finite goes to the scalar test
-/// (which lets it pass: NaN in, NaN out).
+/// The result of a checked kernel: the first element that is not a rotation, with why.
+pub(crate) type CheckResult<T> = Result<(), (usize, Invalid<T>)>;
+
+/// How many elements of a stage are good: all, or those before the first failure.
 #[inline(always)]
-fn passes<T: Real>(m: &[T; 9], tol: T) -> bool {
+pub(crate) fn good<T>(r: &CheckResult<T>, n: usize) -> usize {
+    r.as_ref().map_or_else(|&(i, _)| i, |()| n)
+}
+
+/// Whether `m` passes [`rotation_test`] at `tol` on the fast path: det > 0 and
+/// max|RᵀR − I| ≤ `tol`, branch-free. A non-finite matrix may pass or not here (a NaN defect
+/// passes, an infinite one fails); either way the decision is the scalar test's, which lets
+/// every non-finite matrix pass (NaN in, NaN out), and whether its result comes from the fast
+/// path is for the kernel's own `fast` flag to say.
+#[inline(always)]
+pub(crate) fn passes<T: Real>(m: &[T; 9], tol: T) -> bool {
     let (defect, det) = defect_det(&mat3(m));
-    all_finite(m) & !(det <= T::ZERO || defect > tol)
+    !(det <= T::ZERO || defect > tol)
 }
 
 /// [`rotation_test`] at this tolerance.
@@ -36,7 +47,7 @@ impl<T: Real> Lane<T, 9, 0, 0, 0> for Valid<T> {
     type Error = Invalid<T>;
     #[inline(always)]
     fn fast(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> ([T; 0], bool) {
-        ([], passes(m, self.0))
+        ([], all_finite(m) & passes(m, self.0))
     }
     fn slow(&self, m: &[T; 9], _: &[T; 0], _: &[T; 0]) -> Result<[T; 0], Invalid<T>> {
         rotation_test(&mat3(m), self.0).map(|()| [])
@@ -101,7 +112,7 @@ pub(crate) fn checked1<T, K, const L: usize, const M: usize>(
     r: &[[T; 9]],
     out: &mut [[T; M]],
     tol: Option<T>,
-) -> Result<(), (usize, Invalid<T>)>
+) -> CheckResult<T>
 where
     T: Real,
     K: Lane<T, 9, 0, 0, M, Error = Infallible>,

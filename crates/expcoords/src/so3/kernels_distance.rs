@@ -29,7 +29,8 @@
 
 use core::convert::Infallible;
 
-use super::kernels_group::{CheckResult, good, products};
+use super::kernels_check::{CheckResult, good};
+use super::kernels_group::products;
 use super::{Mat3, Vec3, equivalence, group, log};
 use crate::Real;
 use crate::simd::{CHUNK, Flat, Lane, blocks1, blocks2, kernel, mat3};

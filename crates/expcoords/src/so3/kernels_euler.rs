@@ -20,8 +20,7 @@ use core::convert::Infallible;
 use super::davenport::{
     Davenport, from_davenport_fast, from_davenport_slow, to_davenport_fast, to_davenport_slow,
 };
-use super::kernels_check::checked1;
-use super::kernels_group::good;
+use super::kernels_check::{checked1, good};
 use super::{Invalid, Mat3, Vec3};
 use crate::Real;
 use crate::simd::{CHUNK, Flat, Lane, blocks1, kernel, m9, mat3};

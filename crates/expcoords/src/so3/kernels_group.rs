@@ -22,16 +22,13 @@
 
 use core::convert::Infallible;
 
-use super::kernels_check::Checked;
-use super::{Invalid, Mat3, Vec3, exp};
+use super::kernels_check::{CheckResult, Checked, good};
+use super::{Mat3, Vec3, exp};
 use crate::Real;
 use crate::linalg::{matmul, matmul_tn};
 use crate::simd::{
     CHUNK, Flat, Lane, all_finite, blocks, blocks1, blocks2, kernel, m9, mat3, none,
 };
-
-/// The result of a checked kernel: the first element that is not a rotation, with why.
-pub(crate) type CheckResult<T> = Result<(), (usize, Invalid<T>)>;
 
 /// [`super::compose`].
 struct Compose;
@@ -162,12 +159,6 @@ pub(crate) fn products<T: Real, const L: usize, const AB: bool>(
             blocks::<T, _, L, 9, 9, 0, 9>(&k, a.flat(), b.flat(), none(a.len()), p.flat_mut())
         }
     }
-}
-
-/// How many elements of a stage are good: all, or those before the first failure.
-#[inline(always)]
-pub(crate) fn good<T>(r: &CheckResult<T>, n: usize) -> usize {
-    r.as_ref().map_or_else(|&(i, _)| i, |()| n)
 }
 
 #[inline(always)]

@@ -15,8 +15,7 @@
 
 use core::convert::Infallible;
 
-use super::kernels_check::checked1;
-use super::kernels_group::CheckResult;
+use super::kernels_check::{CheckResult, checked1};
 use super::quat_matrix::{matrix, shepperd_fast};
 use super::quaternion::rotvec_from_quat_fast;
 use super::{Invalid, Mat3, Quat, Vec3, exp};

@@ -25,7 +25,7 @@ mod interp;
 pub(crate) mod jacobian;
 pub(crate) mod jacobian_coefficients;
 mod kernels;
-mod kernels_check;
+pub(crate) mod kernels_check;
 mod kernels_distance;
 mod kernels_euler;
 mod kernels_group;
