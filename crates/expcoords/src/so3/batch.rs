@@ -49,8 +49,10 @@ pub fn exp<T: Real>(w: &[Vec3<T>], out: &mut [Mat3<T>]) -> Result<(), Error<T>> 
 /// element.
 pub fn log<T: Real>(r: &[Mat3<T>], out: &mut [Vec3<T>], check: Check<T>) -> Result<(), Error<T>> {
     same_len(r, out)?;
-    super::kernels::log_checked_slice(r, out, check)
-        .map_err(|(index, reason)| Error::Invalid { index, reason })
+    match fused(check) {
+        Some(tol) => invalid(super::kernels::log_slice(r, out, tol)),
+        None => projected1(r, out, super::log),
+    }
 }
 
 /// [`super::nearest_rotation`] of each matrix.

@@ -24,7 +24,7 @@
 use core::convert::Infallible;
 
 use super::kernels_check::{CheckResult, checked1};
-use super::{Check, Mat3, Vec3, exp, log};
+use super::{Mat3, Vec3, exp, log};
 use crate::Real;
 use crate::simd::{Flat, Lane, blocks1, kernel, m9, mat3};
 
@@ -87,24 +87,6 @@ kernel! {
     pub(crate) fn log_slice<T>(r: &[Mat3<T>], out: &mut [Vec3<T>], tol: Option<T>) -> CheckResult<T>
         = log_blocks in log_builds,
         lanes f32/f64: baseline 16/8, avx2 16/8, avx512 32/16,
-}
-
-/// `log` under a [`Check`] mode, for slices.
-pub(crate) fn log_checked_slice<T: Real>(
-    r: &[Mat3<T>],
-    out: &mut [Vec3<T>],
-    check: Check<T>,
-) -> CheckResult<T> {
-    match check {
-        Check::Raise { tol } => log_slice(r, out, Some(tol)),
-        Check::Unchecked => log_slice(r, out, None),
-        Check::Project => {
-            for (o, m) in out.iter_mut().zip(r) {
-                *o = super::log(&super::nearest_rotation(m));
-            }
-            Ok(())
-        }
-    }
 }
 
 #[cfg(test)]
